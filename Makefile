@@ -1,0 +1,32 @@
+# Thin wrapper over CMake. `make demo` and `make test` install missing Debian
+# packages first (scripts/install-deps.sh, needs root), configure and build.
+BUILD ?= build
+JOBS ?= $(shell nproc)
+DEMO_OUT ?= demo_out
+
+.PHONY: all deps configure build test demo bench python clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+$(BUILD)/CMakeCache.txt:
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+
+configure: $(BUILD)/CMakeCache.txt
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: deps build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+demo: deps build
+	$(BUILD)/bin/tango demo --out $(DEMO_OUT)
+
+bench: deps build
+	@bash bench/run_all.sh $(BUILD)
+
+clean:
+	rm -rf $(BUILD)

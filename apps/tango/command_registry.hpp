@@ -1,0 +1,20 @@
+#pragma once
+// Command groups register themselves (one file per group, colmap-style table), so
+// adding a group never touches main.cpp.
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+
+namespace tango::app {
+
+using CommandSetup = std::function<void(CLI::App& app)>;
+
+// Registers `setup`, which adds the group's subcommand(s) to the top-level app.
+struct CommandRegistrar {
+  CommandRegistrar(std::string name, CommandSetup setup);
+};
+
+void setupAllCommands(CLI::App& app);
+
+}  // namespace tango::app

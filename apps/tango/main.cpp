@@ -1,0 +1,53 @@
+// `tango`: thin CLI over the library. Every failure on bad input is one line on stderr
+// and a non-zero exit.
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <map>
+#include <opencv2/core.hpp>
+
+#include "command_registry.hpp"
+#include "core/error.hpp"
+
+namespace tango::app {
+namespace {
+std::map<std::string, CommandSetup>& registry() {
+  static std::map<std::string, CommandSetup> r;
+  return r;
+}
+}  // namespace
+
+CommandRegistrar::CommandRegistrar(std::string name, CommandSetup setup) {
+  registry().emplace(std::move(name), std::move(setup));
+}
+
+void setupAllCommands(CLI::App& app) {
+  for (auto& [name, setup] : registry()) setup(app);
+}
+
+}  // namespace tango::app
+
+int main(int argc, char** argv) {
+  CLI::App app{"tango: object-level topometric visual navigation (TANGO, ICRA 2025)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "tango 0.1.0");
+  bool verbose = false;
+  app.add_flag("-v,--verbose", verbose, "debug logging");
+  app.parse_complete_callback([&] { spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info); });
+  tango::app::setupAllCommands(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const tango::Error& e) {
+    std::fprintf(stderr, "tango: error: %s\n", e.what());
+    return 1;
+  } catch (const cv::Exception& e) {
+    std::fprintf(stderr, "tango: error: OpenCV: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tango: internal error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,20 @@
+# Dependencies point downward only: eval → control/topomap/perception → sim/core.
+tango_add_stage(core
+  DEPS ${OpenCV_LIBS} Eigen3::Eigen fmt::fmt spdlog::spdlog
+  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
+target_include_directories(tango_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+tango_add_stage(sim
+  DEPS tango::core TBB::tbb
+  PRIVATE_DEPS recast::recast assimp::assimp nlohmann_json::nlohmann_json yaml-cpp)
+tango_add_stage(perception
+  DEPS tango::sim
+  PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp)
+tango_add_stage(topomap
+  DEPS tango::perception tango::sim
+  PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp)
+tango_add_stage(control
+  DEPS tango::core
+  PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp)
+tango_add_stage(eval
+  DEPS tango::control tango::topomap tango::perception tango::sim TBB::tbb
+  PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp)

@@ -1,0 +1,97 @@
+#pragma once
+// One field list per config struct feeds the YAML loader, the CLI `--set key=value`
+// overrides, JSON dumps and the Python attributes (STYLE.md "spell each field once").
+//
+// A config struct lists its fields once:
+//   template <class V> void visit(V&& v) {
+//     v("cell_size_m", cell_size_m, "edge of one BEV cell, metres");
+//     v("camera", camera, "camera model");          // nested struct with its own visit()
+//   }
+// and keeps its defaults in-class and its checks in validate().
+#include <nlohmann/json_fwd.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <type_traits>
+#include <variant>
+#include <vector>
+
+namespace tango {
+
+using FieldPtr = std::variant<bool*, int*, double*, std::string*, std::uint64_t*,
+                              std::vector<std::string>*, std::vector<double>*, std::vector<int>*>;
+
+// A type-erased view of a config struct's fields (pointers into the struct).
+struct FieldList {
+  struct Entry {
+    std::string key;
+    std::string doc;
+    FieldPtr ptr;                      // used when child is null
+    std::shared_ptr<FieldList> child;  // nested struct
+  };
+  std::vector<Entry> entries;
+  const Entry* find(const std::string& key) const;
+};
+
+namespace detail {
+struct FieldCollector {
+  FieldList* out;
+  template <class T>
+  void operator()(const char* key, T& field, const char* doc);
+};
+}  // namespace detail
+
+template <class C>
+FieldList fieldsOf(C& config) {
+  FieldList list;
+  config.visit(detail::FieldCollector{&list});
+  return list;
+}
+
+template <class T>
+void detail::FieldCollector::operator()(const char* key, T& field, const char* doc) {
+  if constexpr (std::is_constructible_v<FieldPtr, T*>) {
+    out->entries.push_back({key, doc, FieldPtr(&field), nullptr});
+  } else {
+    auto child = std::make_shared<FieldList>(fieldsOf(field));
+    out->entries.push_back({key, doc, FieldPtr(static_cast<bool*>(nullptr)), std::move(child)});
+  }
+}
+
+// Applies YAML text onto the fields: only present keys change; an unknown key or a
+// value of the wrong type is a tango::Error naming the dotted key. `origin` names the
+// source (a file path) in messages.
+void applyYaml(const FieldList& fields, const std::string& yaml_text, const std::string& origin);
+// Applies one "dotted.key=value" override (value parsed as YAML).
+void applyOverride(const FieldList& fields, const std::string& assignment);
+// Serialises the fields as YAML (with the doc strings as comments) or JSON.
+std::string toYaml(const FieldList& fields);
+nlohmann::json toJson(const FieldList& fields);
+void applyJson(const FieldList& fields, const nlohmann::json& json, const std::string& origin);
+
+// Reads a whole text file; tango::Error naming the path if it cannot be read.
+std::string readTextFile(const std::string& path);
+
+// Typed conveniences; each validates the struct afterwards.
+template <class C>
+void loadYamlText(C& config, const std::string& yaml_text, const std::string& origin = "<yaml>") {
+  applyYaml(fieldsOf(config), yaml_text, origin);
+  config.validate();
+}
+template <class C>
+void loadYamlFile(C& config, const std::string& path) {
+  loadYamlText(config, readTextFile(path), path);
+}
+template <class C>
+void applyOverrides(C& config, const std::vector<std::string>& assignments) {
+  const FieldList fields = fieldsOf(config);
+  for (const auto& a : assignments) applyOverride(fields, a);
+  config.validate();
+}
+template <class C>
+std::string configToYaml(C& config) {
+  return toYaml(fieldsOf(config));
+}
+
+}  // namespace tango

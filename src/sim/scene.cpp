@@ -1,0 +1,87 @@
+#include "sim/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace tango::sim {
+
+const Instance* Scene::instance(std::uint32_t id) const {
+  auto it = std::lower_bound(instances.begin(), instances.end(), id,
+                             [](const Instance& inst, std::uint32_t v) { return inst.id < v; });
+  return (it != instances.end() && it->id == id) ? &*it : nullptr;
+}
+
+std::vector<std::uint32_t> Scene::instancesOfCategories(const std::vector<std::string>& categories) const {
+  std::vector<std::uint32_t> ids;
+  for (const auto& inst : instances)
+    if (std::find(categories.begin(), categories.end(), inst.category) != categories.end()) ids.push_back(inst.id);
+  return ids;
+}
+
+Eigen::AlignedBox3f Scene::bounds() const {
+  Eigen::AlignedBox3f box;
+  for (const auto& v : vertices) box.extend(v);
+  return box;
+}
+
+void Scene::updateBounds() {
+  for (auto& inst : instances) inst.bounds.setEmpty();
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    auto it = std::lower_bound(instances.begin(), instances.end(), triangle_instance[t],
+                               [](const Instance& inst, std::uint32_t v) { return inst.id < v; });
+    if (it == instances.end() || it->id != triangle_instance[t]) continue;
+    for (auto vi : triangles[t]) it->bounds.extend(vertices[vi]);
+  }
+}
+
+void Scene::validate() const {
+  require(!triangles.empty(), "scene '{}' has no triangles", source);
+  require(triangle_instance.size() == triangles.size(), "scene '{}': {} triangle instance ids for {} triangles", source,
+          triangle_instance.size(), triangles.size());
+  for (const auto& v : vertices)
+    require(v.allFinite(), "scene '{}': vertex ({}, {}, {}) is not finite", source, v.x(), v.y(), v.z());
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (auto vi : triangles[t])
+      require(vi < vertices.size(), "scene '{}': triangle {} references vertex {} of {}", source, t, vi,
+              vertices.size());
+  for (std::size_t i = 0; i < instances.size(); ++i) {
+    require(instances[i].id != 0, "scene '{}': instance '{}' has id 0 (reserved for 'none')", source,
+            instances[i].name);
+    require(i == 0 || instances[i - 1].id < instances[i].id, "scene '{}': instance ids not sorted/unique at id {}",
+            source, instances[i].id);
+  }
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    require(instance(triangle_instance[t]) != nullptr, "scene '{}': triangle {} names unknown instance {}", source, t,
+            triangle_instance[t]);
+  require(vertex_colors.empty() || vertex_colors.size() == vertices.size(),
+          "scene '{}': {} vertex colours for {} vertices", source, vertex_colors.size(), vertices.size());
+  require(vertex_uvs.empty() || vertex_uvs.size() == vertices.size(), "scene '{}': {} uvs for {} vertices", source,
+          vertex_uvs.size(), vertices.size());
+  for (const auto& inst : instances)
+    if (inst.texture.kind == SurfaceTexture::Kind::kImage)
+      require(inst.texture.image >= 0 && inst.texture.image < static_cast<int>(texture_images.size()) &&
+                  !vertex_uvs.empty(),
+              "scene '{}': instance {} uses texture image {} of {} (uvs: {})", source, inst.id, inst.texture.image,
+              texture_images.size(), vertex_uvs.size());
+}
+
+const std::vector<std::string>& traversableCategories() {
+  // ORN main.py list (spec §3.6); ceilings are not traversable here.
+  static const std::vector<std::string> k{"floor",  "flooring",     "floor mat", "floor vent", "carpet", "mat",
+                                          "rug",    "doormat",      "shower floor", "pavement", "ground", "tiles"};
+  return k;
+}
+
+const std::vector<std::string>& badGoalCategories() {
+  static const std::vector<std::string> k{"ceiling", "ceiling lower"};
+  return k;
+}
+
+const std::vector<std::string>& goalCategories() {
+  static const std::vector<std::string> k{"chair", "sofa", "bed", "toilet", "tv_monitor", "plant", "table"};
+  return k;
+}
+
+}  // namespace tango::sim
