@@ -1,0 +1,72 @@
+// The one place that knows every back-end: adding one means a branch here.
+#include "core/error.hpp"
+#include "perception/depth_source.hpp"
+#include "perception/gt/gt_backends.hpp"
+#include "perception/perception_config.hpp"
+#include "perception/segment_matcher.hpp"
+#include "perception/segmenter.hpp"
+#include "perception/traversability.hpp"
+
+namespace tango::perception {
+
+void PerceptionConfig::validate() const {
+  auto oneOf = [](const std::string& key, const std::string& value, std::initializer_list<const char*> allowed) {
+    std::string list;
+    for (const char* a : allowed) {
+      if (value == a) return;
+      list += (list.empty() ? "" : ", ") + std::string(a);
+    }
+    fail("perception.{} = '{}': expected one of {}", key, value, list);
+  };
+  oneOf("segmenter", segmenter, {"gt", "classical", "dnn"});
+  oneOf("matcher", matcher, {"gt", "classical", "dnn"});
+  oneOf("depth", depth, {"sensor", "dnn"});
+  oneOf("traversability", traversability, {"gt", "geometric", "dnn"});
+  gt.validate();
+}
+
+PerceptionConfig perceptionPreset(const std::string& name) {
+  PerceptionConfig c;
+  if (name == "gt") return c;
+  if (name == "classical") {
+    c.segmenter = "classical";
+    c.matcher = "classical";
+    c.depth = "sensor";
+    c.traversability = "geometric";
+    return c;
+  }
+  if (name == "dnn") {
+    c.segmenter = "dnn";
+    c.matcher = "dnn";
+    c.depth = "dnn";
+    c.traversability = "dnn";
+    return c;
+  }
+  fail("perception preset '{}': expected gt, classical or dnn", name);
+}
+
+std::unique_ptr<Segmenter> makeSegmenter(const PerceptionConfig& config, const PerceptionContext& context) {
+  config.validate();
+  if (config.segmenter == "gt") return makeGtSegmenter(config.gt, context);
+  fail("perception.segmenter = '{}': back-end not built into this tango", config.segmenter);
+}
+
+std::unique_ptr<SegmentMatcher> makeSegmentMatcher(const PerceptionConfig& config, const PerceptionContext& context) {
+  config.validate();
+  if (config.matcher == "gt") return makeGtSegmentMatcher();
+  fail("perception.matcher = '{}': back-end not built into this tango", config.matcher);
+}
+
+std::unique_ptr<DepthSource> makeDepthSource(const PerceptionConfig& config, const PerceptionContext& context) {
+  config.validate();
+  if (config.depth == "sensor") return makeSensorDepth();
+  fail("perception.depth = '{}': back-end not built into this tango", config.depth);
+}
+
+std::unique_ptr<Traversability> makeTraversability(const PerceptionConfig& config, const PerceptionContext& context) {
+  config.validate();
+  if (config.traversability == "gt") return makeGtTraversability(context);
+  fail("perception.traversability = '{}': back-end not built into this tango", config.traversability);
+}
+
+}  // namespace tango::perception
