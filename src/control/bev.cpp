@@ -1,0 +1,123 @@
+#include "control/bev.hpp"
+
+#include <cfloat>
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace tango::control {
+
+int BevConfig::cols() const { return static_cast<int>(std::lround(2.0 * x_half_width_m / cell_size_m)); }
+int BevConfig::rows() const { return static_cast<int>(std::lround(z_max_m / cell_size_m)); }
+
+void BevConfig::validate() const {
+  require(std::isfinite(cell_size_m) && cell_size_m >= 0.01 && cell_size_m <= 1.0,
+          "bev.cell_size_m = {}: expected in [0.01, 1]", cell_size_m);
+  require(std::isfinite(x_half_width_m) && x_half_width_m > 0.0 && x_half_width_m <= 100.0,
+          "bev.x_half_width_m = {}: expected in (0, 100]", x_half_width_m);
+  require(std::isfinite(z_max_m) && z_max_m > 0.0 && z_max_m <= 100.0, "bev.z_max_m = {}: expected in (0, 100]",
+          z_max_m);
+  require(cols() >= 4 && cols() <= 2048 && rows() >= 4 && rows() <= 2048,
+          "bev: grid of {} x {} cells (cell_size_m = {}): expected 4 to 2048 cells per side", rows(), cols(),
+          cell_size_m);
+  require(cols() % 2 == 0, "bev.x_half_width_m = {}: expected a whole number of cells per side", x_half_width_m);
+  require(z_offset_cells >= 0 && z_offset_cells < rows(), "bev.z_offset_cells = {}: expected in [0, {})",
+          z_offset_cells, rows());
+  require(std::isfinite(y_max_m) && y_max_m > 0.0, "bev.y_max_m = {}: expected > 0", y_max_m);
+  require(std::isfinite(camera_height_m) && camera_height_m > 0.0 && camera_height_m < 10.0,
+          "bev.camera_height_m = {}: expected in (0, 10)", camera_height_m);
+  require(std::isfinite(robot_height_m) && robot_height_m > 0.0 && robot_height_m < 10.0,
+          "bev.robot_height_m = {}: expected in (0, 10)", robot_height_m);
+  require(erosion_cells >= 1 && erosion_cells <= 9, "bev.erosion_cells = {}: expected in [1, 9]", erosion_cells);
+  require(blur_cells >= 1 && blur_cells <= 15 && blur_cells % 2 == 1, "bev.blur_cells = {}: expected odd, in [1, 15]",
+          blur_cells);
+  require(std::isfinite(cost_scale) && cost_scale > 0.0, "bev.cost_scale = {}: expected > 0", cost_scale);
+}
+
+BevRays bevRays(const Intrinsics& k, bool reference_compat) {
+  require(k.width > 0 && k.height > 0 && k.fx > 0 && k.fy > 0, "intrinsics {}x{} fx={} fy={}: expected a valid camera",
+          k.width, k.height, k.fx, k.fy);
+  BevRays rays;
+  rays.ray_x.resize(k.width);
+  rays.ray_y.resize(k.height);
+  if (reference_compat) {
+    // The reference multiplies K^-1 (first row [1/fx, 0, -cx/fx]) with [u, v, 1].
+    const double ifx = 1.0 / k.fx, ify = 1.0 / k.fy;
+    const double ox = -k.cx / k.fx, oy = -k.cy / k.fy;
+    for (int c = 0; c < k.width; ++c) rays.ray_x[c] = (ifx * c + 0.0) + ox;
+    for (int r = 0; r < k.height; ++r) rays.ray_y[r] = (0.0 + ify * r) + oy;
+  } else {
+    for (int c = 0; c < k.width; ++c) rays.ray_x[c] = (c - k.cx) / k.fx;
+    for (int r = 0; r < k.height; ++r) rays.ray_y[r] = (r - k.cy) / k.fy;
+  }
+  return rays;
+}
+
+namespace {
+
+// floor(v / cell) without a division when the cell is a power of two (exact either way).
+struct CellIndexer {
+  double cell, inv;
+  bool pow2;
+  explicit CellIndexer(double cell_size) : cell(cell_size), inv(1.0 / cell_size) {
+    int e = 0;
+    pow2 = std::frexp(cell_size, &e) == 0.5;
+  }
+  int operator()(double v) const { return static_cast<int>(std::floor(pow2 ? v * inv : v / cell)); }
+};
+
+}  // namespace
+
+void projectToBev(const cv::Mat& depth, const cv::Mat& traversable, const BevRays& rays, const BevConfig& config,
+                  bool reference_compat, BevGrids& out) {
+  require(!depth.empty() && depth.type() == CV_32FC1, "depth: expected a non-empty CV_32FC1 image (metres), got type {}",
+          depth.type());
+  require(!traversable.empty() && traversable.type() == CV_8UC1,
+          "traversable: expected a non-empty CV_8UC1 mask, got type {}", traversable.type());
+  require(traversable.size() == depth.size(), "traversable is {}x{}, depth {}x{}: expected the same size",
+          traversable.cols, traversable.rows, depth.cols, depth.rows);
+  require(static_cast<int>(rays.ray_x.size()) == depth.cols && static_cast<int>(rays.ray_y.size()) == depth.rows,
+          "depth is {}x{}, camera intrinsics {}x{}: expected the same size", depth.cols, depth.rows, rays.ray_x.size(),
+          rays.ray_y.size());
+  const int rows = config.rows(), cols = config.cols();
+  out.free.create(rows, cols, CV_8UC1);
+  out.occupied.create(rows, cols, CV_8UC1);
+  out.free.setTo(0);
+  out.occupied.setTo(0);
+  std::uint8_t* free = out.free.ptr<std::uint8_t>();
+  std::uint8_t* occ = out.occupied.ptr<std::uint8_t>();
+
+  const CellIndexer index(config.cell_size_m);
+  const double xh = config.x_half_width_m, zmax = config.z_max_m, ymax = config.y_max_m;
+  // Reference: 0 < Y (below the optical axis). Fixed: below robot height above the floor.
+  const double ymin = reference_compat ? 0.0 : config.camera_height_m - config.robot_height_m;
+  const int col_shift = cols / 2, row_shift = config.z_offset_cells;
+  int used = 0;
+  for (int r = 0; r < depth.rows; ++r) {
+    const float* dp = depth.ptr<float>(r);
+    const std::uint8_t* tp = traversable.ptr<std::uint8_t>(r);
+    const double ry = rays.ray_y[r];
+    for (int c = 0; c < depth.cols; ++c) {
+      const float d = dp[c];
+      if (!(d >= 0.f && d <= FLT_MAX)) fail("depth at (row {}, col {}) = {}: expected finite and >= 0", r, c, d);
+      if (d == 0.f) continue;
+      const double z = d;  // planar depth
+      const double y = ry * z;
+      const double x = rays.ray_x[c] * z;
+      if (!(y > ymin && y < ymax && z < zmax && x > -xh && x < xh)) continue;
+      int row = index(z) - row_shift;
+      if (row < 0) row = reference_compat ? row + rows : 0;  // the reference wraps (negative index)
+      if (row < 0 || row >= rows) continue;
+      const int col = index(x) + col_shift;
+      if (col < 0 || col >= cols) continue;
+      ++used;
+      const int cell = row * cols + col;
+      if (tp[c]) free[cell] = 1;
+      else occ[cell] = 1;
+    }
+  }
+  for (int i = 0; i < rows * cols; ++i) free[i] = free[i] & static_cast<std::uint8_t>(!occ[i]);
+  out.points_used = used;
+}
+
+}  // namespace tango::control
