@@ -54,6 +54,7 @@ struct RoboHopDebug {
 };
 
 struct TangoDebug {
+  bool reference_compat = false;  // which geometry the path coordinates use
   BevGrids bev;              // free / occupied, spec §11.2
   cv::Mat eroded;            // CV_8UC1 after the safety margin
   cv::Mat cost;              // CV_32FC1 planning cost (C - min C); empty when not planned

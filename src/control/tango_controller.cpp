@@ -48,6 +48,7 @@ ControlOutput TangoController::step(const ControlInput& input) {
   ControlOutput out;
   out.fallback_allowed = config_.auto_switch;
   TangoDebug& dbg = out.tango;
+  dbg.reference_compat = compat;
 
   projectToBev(input.depth, input.traversable, rays_, bev, compat, dbg.bev);  // validates depth
   dbg.goal = computeGoalPoint(input.depth, input.goal_mask, intrinsics_, bev, compat, config_.fallback.outlier_cost);
