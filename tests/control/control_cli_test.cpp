@@ -31,7 +31,7 @@ std::filesystem::path saveScene(const std::string& name, bool reference) {
   CameraConfig cam;
   cam.reference_intrinsics = reference;
   test::Scene s;
-  s.boxes = {{-0.8, 0.1, 1.0, 1.3, 0.6}, {0.0, 0.12, 3.0, 3.2, 1.0, 0.0f}};
+  s.boxes = {{-0.8, 0.1, 1.0, 1.3, 0.6}, {0.0, 0.12, 3.0, 3.2, 2.0, 0.0f}};
   test::Frame f = test::render(s, Intrinsics::fromConfig(cam));
   test::jitterDepth(f, 1e-4, 3);
   writeNpy(dir / "depth.npy", f.depth);

@@ -11,10 +11,11 @@ namespace {
 
 TEST(RenderControlDebug, DrawsBothPanelsWithPathAndGoal) {
   test::Scene s;
-  s.boxes = {{-0.8, 0.1, 1.0, 1.3, 0.6}, {0.0, 0.12, 3.0, 3.2, 1.0, 0.0f}};
+  s.boxes = {{-0.8, 0.1, 1.0, 1.3, 0.6}, {0.0, 0.12, 3.0, 3.2, 2.0, 0.0f}};
   const Intrinsics k = Intrinsics::fromConfig(CameraConfig{});
   TangoController c(TangoControllerConfig{}, k);
   const ControlOutput out = c.step(test::render(s, k).input());
+  ASSERT_TRUE(out.tango.goal.goal_known);
   const cv::Mat img = renderControlDebug(out, BevConfig{}, 4);
   EXPECT_EQ(img.type(), CV_8UC3);
   EXPECT_EQ(img.cols, 2 * 80 * 4 + 4);

@@ -217,7 +217,7 @@ struct Fixture {
 std::vector<Fixture> fixtures() {
   std::vector<Fixture> f;
   test::Scene obstacle;  // obstacle ahead-left, goal 3 m ahead: a path of > 15 cells (spline)
-  obstacle.boxes = {{-0.8, 0.1, 1.0, 1.3, 0.6}, {0.0, 0.12, 3.0, 3.2, 1.0, 0.0f}, {1.2, 1.5, 4.0, 4.5, 1.0, 4.0f}};
+  obstacle.boxes = {{-0.8, 0.1, 1.0, 1.3, 0.6}, {0.0, 0.12, 3.0, 3.2, 2.0, 0.0f}, {1.2, 1.5, 4.0, 4.5, 1.0, 4.0f}};
   f.push_back({"spline", obstacle, true});
   test::Scene near;  // goal 1.5 m ahead-right: 6-15 cells, no spline in the reference
   near.boxes = {{0.4, 0.6, 1.5, 1.7, 0.8, 0.0f}, {-1.0, -0.7, 2.0, 2.3, 1.0, 3.0f}};
@@ -250,6 +250,7 @@ TEST(ReferenceFixture, SavedInputsMatchTheReferenceFormulas) {
     TangoController controller(cfg, controllerIntrinsics(CameraConfig{}, true));
     const ControlOutput out = controller.step(in);
     const Reference ref = runReference(in.depth, in.traversable, in.goal_mask);
+    ASSERT_TRUE(out.tango.goal.goal_known);  // the goal object is in view
 
     EXPECT_EQ(cv::countNonZero(out.tango.bev.free != ref.free), 0);
     EXPECT_EQ(cv::countNonZero(out.tango.eroded != ref.eroded), 0);
@@ -282,6 +283,7 @@ TEST(ReferenceFixture, FixturesCoverEveryBranch) {
     TangoController controller(cfg, k);
     const ControlOutput out = controller.step(frame.input());
     spline.push_back(out.tango.path.spline_used);
+    EXPECT_EQ(out.tango.goal.min_cost, 0.0f) << fx.name;
     max_ties = std::max(max_ties, out.tango.goal.tied_pixels);
   }
   EXPECT_EQ(spline, (std::vector<bool>{true, false, true}));

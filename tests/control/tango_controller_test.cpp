@@ -25,6 +25,7 @@ TEST(TangoController, StraightCorridorGoalAheadGivesZeroYaw) {
   TangoController c(TangoControllerConfig{}, camera());
   const ControlOutput out = c.step(test::render(corridor(), camera()).input());
   ASSERT_EQ(out.acting, ActingController::kTango) << toString(out.reason);
+  ASSERT_TRUE(out.tango.goal.goal_known);
   EXPECT_EQ(out.tango.goal.cell, (BevCell{45, 40}));  // floor(6 / 0.125) - 3, start column
   for (const BevCell& cell : out.tango.cells) EXPECT_EQ(cell.col, 40);
   EXPECT_NEAR(out.command.yaw_rad, 0.0, 1e-9);
@@ -33,7 +34,7 @@ TEST(TangoController, StraightCorridorGoalAheadGivesZeroYaw) {
 
 TEST(TangoController, ObstacleAheadLeftBendsThePathRight) {
   Scene s;
-  s.boxes = {{-0.8, 0.1, 1.0, 1.3, 0.6}, {0.0, 0.12, 3.0, 3.2, 1.0, 0.0f}};
+  s.boxes = {{-0.8, 0.1, 1.0, 1.3, 0.6}, {0.0, 0.12, 3.0, 3.2, 2.0, 0.0f}};
   for (bool compat : {false, true}) {
     TangoControllerConfig cfg;
     cfg.reference_compat = compat;
@@ -43,6 +44,8 @@ TEST(TangoController, ObstacleAheadLeftBendsThePathRight) {
     test::jitterDepth(f, 1e-4, 11);  // a unique farthest goal pixel (else the reference mixes tie indices)
     const ControlOutput out = c.step(f.input());
     ASSERT_EQ(out.acting, ActingController::kTango) << toString(out.reason);
+    ASSERT_TRUE(out.tango.goal.goal_known);  // the 2 m goal post shows above the 0.6 m obstacle
+    EXPECT_EQ(out.tango.goal.cell.row, 21);  // floor(3.0 / 0.125) - 3
     // Obstacle rows floor(1.0 / 0.125) - 3 = 5 to 7 cover cols up to floor(0.1 / 0.125) + 40 = 40.
     for (const BevCell& cell : out.tango.cells)
       if (cell.row >= 5 && cell.row <= 7) EXPECT_GT(cell.col, 41) << "compat " << compat << " row " << cell.row;
@@ -56,6 +59,7 @@ TEST(TangoController, GoalToTheLeftGivesNegativeYaw) {
   TangoController c(TangoControllerConfig{}, camera());
   const ControlOutput out = c.step(test::render(s, camera()).input());
   ASSERT_EQ(out.acting, ActingController::kTango);
+  ASSERT_TRUE(out.tango.goal.goal_known);
   EXPECT_LT(out.tango.goal.cell.col, 40);
   EXPECT_LT(out.command.yaw_rad, 0.0);
 }
