@@ -2,6 +2,7 @@
 
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
 
 #include "core/error.hpp"
 
@@ -55,7 +56,8 @@ BevRays bevRays(const Intrinsics& k, bool reference_compat) {
 
 namespace {
 
-// floor(v / cell) without a division when the cell is a power of two (exact either way).
+// floor(v / cell), exact: no division when the cell is a power of two, and an integer
+// floor instead of std::floor (a libm call on baseline x86-64). |v / cell| < 2^31 here.
 struct CellIndexer {
   double cell, inv;
   bool pow2;
@@ -63,7 +65,11 @@ struct CellIndexer {
     int e = 0;
     pow2 = std::frexp(cell_size, &e) == 0.5;
   }
-  int operator()(double v) const { return static_cast<int>(std::floor(pow2 ? v * inv : v / cell)); }
+  int operator()(double v) const {
+    const double q = pow2 ? v * inv : v / cell;
+    const int i = static_cast<int>(q);
+    return i - (q < i);
+  }
 };
 
 }  // namespace
@@ -79,13 +85,28 @@ void projectToBev(const cv::Mat& depth, const cv::Mat& traversable, const BevRay
   require(static_cast<int>(rays.ray_x.size()) == depth.cols && static_cast<int>(rays.ray_y.size()) == depth.rows,
           "depth is {}x{}, camera intrinsics {}x{}: expected the same size", depth.cols, depth.rows, rays.ray_x.size(),
           rays.ray_y.size());
+  // Validation first, on the float bits (vectorises): +0 .. +max and -0 are valid depths.
+  std::uint32_t bad = 0;
+  for (int r = 0; r < depth.rows; ++r) {
+    const std::uint32_t* bits = reinterpret_cast<const std::uint32_t*>(depth.ptr<float>(r));
+    for (int c = 0; c < depth.cols; ++c)
+      bad |= static_cast<std::uint32_t>((bits[c] >= 0x7f800000u) & (bits[c] != 0x80000000u));
+  }
+  if (bad) {
+    for (int r = 0; r < depth.rows; ++r)
+      for (int c = 0; c < depth.cols; ++c) {
+        const float d = depth.at<float>(r, c);
+        if (!(d >= 0.f && d <= FLT_MAX)) fail("depth at (row {}, col {}) = {}: expected finite and >= 0", r, c, d);
+      }
+  }
+
   const int rows = config.rows(), cols = config.cols();
+  // One byte per cell while projecting: bit 0 = a traversable point fell in, bit 1 = a
+  // non-traversable one (branch-free stores).
   out.free.create(rows, cols, CV_8UC1);
   out.occupied.create(rows, cols, CV_8UC1);
   out.free.setTo(0);
-  out.occupied.setTo(0);
-  std::uint8_t* free = out.free.ptr<std::uint8_t>();
-  std::uint8_t* occ = out.occupied.ptr<std::uint8_t>();
+  std::uint8_t* hits = out.free.ptr<std::uint8_t>();
 
   const CellIndexer index(config.cell_size_m);
   const double xh = config.x_half_width_m, zmax = config.z_max_m, ymax = config.y_max_m;
@@ -93,30 +114,31 @@ void projectToBev(const cv::Mat& depth, const cv::Mat& traversable, const BevRay
   const double ymin = reference_compat ? 0.0 : config.camera_height_m - config.robot_height_m;
   const int col_shift = cols / 2, row_shift = config.z_offset_cells;
   int used = 0;
+  const double* ray_x = rays.ray_x.data();
   for (int r = 0; r < depth.rows; ++r) {
     const float* dp = depth.ptr<float>(r);
     const std::uint8_t* tp = traversable.ptr<std::uint8_t>(r);
     const double ry = rays.ray_y[r];
     for (int c = 0; c < depth.cols; ++c) {
-      const float d = dp[c];
-      if (!(d >= 0.f && d <= FLT_MAX)) fail("depth at (row {}, col {}) = {}: expected finite and >= 0", r, c, d);
-      if (d == 0.f) continue;
-      const double z = d;  // planar depth
+      const double z = dp[c];  // planar depth; 0 = no hit
+      if (!(z > 0.0 && z < zmax)) continue;
       const double y = ry * z;
-      const double x = rays.ray_x[c] * z;
-      if (!(y > ymin && y < ymax && z < zmax && x > -xh && x < xh)) continue;
+      const double x = ray_x[c] * z;
+      if (!(y > ymin && y < ymax && x > -xh && x < xh)) continue;
       int row = index(z) - row_shift;
       if (row < 0) row = reference_compat ? row + rows : 0;  // the reference wraps (negative index)
       if (row < 0 || row >= rows) continue;
       const int col = index(x) + col_shift;
       if (col < 0 || col >= cols) continue;
       ++used;
-      const int cell = row * cols + col;
-      if (tp[c]) free[cell] = 1;
-      else occ[cell] = 1;
+      hits[row * cols + col] |= static_cast<std::uint8_t>(tp[c] ? 1 : 2);
     }
   }
-  for (int i = 0; i < rows * cols; ++i) free[i] = free[i] & static_cast<std::uint8_t>(!occ[i]);
+  std::uint8_t* occ = out.occupied.ptr<std::uint8_t>();
+  for (int i = 0; i < rows * cols; ++i) {
+    occ[i] = static_cast<std::uint8_t>(hits[i] >> 1);
+    hits[i] = static_cast<std::uint8_t>(hits[i] == 1);
+  }
   out.points_used = used;
 }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <opencv2/core.hpp>
 #include <limits>
 
 #include "core/error.hpp"
@@ -22,36 +24,45 @@ GoalPoint computeGoalPoint(const cv::Mat& depth, const cv::Mat& goal_mask, const
   require(k.width == depth.cols && k.height == depth.rows, "depth is {}x{}, camera intrinsics {}x{}: expected the same size",
           depth.cols, depth.rows, k.width, k.height);
 
-  // One pass: least cost, farthest depth among it, first and second pixel at that depth.
-  float best = std::numeric_limits<float>::infinity();
-  float dmax = -1.f;
+  // Finiteness on the float bits and the least cost first (both vectorise), then the
+  // farthest depth among the least-cost pixels with its first and second pixel.
+  const int w = depth.cols;
+  std::uint32_t non_finite = 0;
+  for (int r = 0; r < depth.rows; ++r) {
+    const std::uint32_t* bits = reinterpret_cast<const std::uint32_t*>(goal_mask.ptr<float>(r));
+    for (int c = 0; c < w; ++c) non_finite |= static_cast<std::uint32_t>((bits[c] & 0x7f800000u) == 0x7f800000u);
+  }
+  if (non_finite) {
+    for (int r = 0; r < depth.rows; ++r)
+      for (int c = 0; c < w; ++c)
+        if (!std::isfinite(goal_mask.at<float>(r, c)))
+          fail("goal mask at (row {}, col {}) = {}: expected a finite cost", r, c, goal_mask.at<float>(r, c));
+  }
+  double lowest = 0.0;
+  cv::minMaxLoc(goal_mask, &lowest);  // SIMD; exact for float input
+  const float best = static_cast<float>(lowest);
+  float dmax = -std::numeric_limits<float>::infinity();
   int first = -1, second = -1, ties = 0;
   for (int r = 0; r < depth.rows; ++r) {
     const float* g = goal_mask.ptr<float>(r);
     const float* d = depth.ptr<float>(r);
-    for (int c = 0; c < depth.cols; ++c) {
-      const float v = g[c];
-      if (!std::isfinite(v)) fail("goal mask at (row {}, col {}) = {}: expected a finite cost", r, c, v);
-      const int p = r * depth.cols + c;
-      if (v < best) {
-        best = v;
+    int any = 0;  // most rows hold no least-cost pixel: a vectorised test skips them
+    for (int c = 0; c < w; ++c) any |= g[c] == best;
+    if (!any) continue;
+    for (int c = 0; c < w; ++c) {
+      if (g[c] != best) continue;
+      if (d[c] > dmax) {
         dmax = d[c];
-        first = p;
+        first = r * w + c;
         second = -1;
         ties = 1;
-      } else if (v == best) {
-        if (d[c] > dmax) {
-          dmax = d[c];
-          first = p;
-          second = -1;
-          ties = 1;
-        } else if (d[c] == dmax) {
-          if (second < 0) second = p;
-          ++ties;
-        }
+      } else if (d[c] == dmax) {
+        if (second < 0) second = r * w + c;
+        ++ties;
       }
     }
   }
+  if (first < 0) first = 0;  // only NaN depths among the goal pixels
   GoalPoint goal;
   goal.min_cost = best;
   goal.goal_known = best < outlier_cost;
