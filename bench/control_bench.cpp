@@ -29,6 +29,7 @@ ControlInput benchInput(const Intrinsics& k) {
     double x0, x1, z0, z1, h;
     float cost;
   };
+  cv::RNG rng(42);
   const Box boxes[] = {{-0.8, 0.1, 1.0, 1.3, 0.6, 100.f}, {0.0, 0.12, 3.0, 3.2, 2.0, 0.f}, {1.2, 1.6, 4.0, 4.4, 1.0, 3.f}};
   for (int r = 0; r < k.height; ++r)
     for (int c = 0; c < k.width; ++c) {
@@ -52,7 +53,8 @@ ControlInput benchInput(const Intrinsics& k) {
         }
       }
       if (hit < 0 || best > 30) continue;
-      in.depth.at<float>(r, c) = static_cast<float>(best * (1.0 + 1e-5 * ((r * 31 + c * 17) % 13)));
+      // Tiny seeded noise: unique depths, as predicted depth has (no tied farthest pixels).
+      in.depth.at<float>(r, c) = static_cast<float>(best * (1.0 + rng.uniform(-1e-5, 1e-5)));
       in.traversable.at<std::uint8_t>(r, c) = hit == 0;
       if (hit > 0) in.goal_mask.at<float>(r, c) = boxes[hit - 1].cost;
     }
@@ -69,8 +71,15 @@ void BM_ControllerStep(benchmark::State& state) {
   Setup s;
   s.config.reference_compat = state.range(0) != 0;
   TangoController c(s.config, controllerIntrinsics(CameraConfig{}, s.config.reference_compat));
-  for (auto _ : state) benchmark::DoNotOptimize(c.step(s.in).command);
+  ControlOutput out;
+  for (auto _ : state) {
+    out = c.step(s.in);
+    benchmark::DoNotOptimize(out.command);
+  }
   state.SetLabel(s.config.reference_compat ? "reference_compat" : "fixed");
+  state.counters["path_cells"] = static_cast<double>(out.tango.cells.size());
+  state.counters["goal_row"] = out.tango.goal.cell.row;
+  state.counters["goal_col"] = out.tango.goal.cell.col;
 }
 BENCHMARK(BM_ControllerStep)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 

@@ -51,38 +51,64 @@ std::vector<SegmentCost> segmentsFromInstances(const cv::Mat& instances, const c
 std::vector<SegmentCost> segmentsFromGoalMask(const cv::Mat& goal_mask) {
   requireGoalMask(goal_mask);
   const int rows = goal_mask.rows, cols = goal_mask.cols;
-  std::vector<int> label(static_cast<std::size_t>(rows) * cols, -1);
-  std::vector<int> stack;
-  std::vector<SegmentCost> out;
-  for (int p0 = 0; p0 < rows * cols; ++p0) {
-    if (label[p0] >= 0) continue;
-    const float value = goal_mask.at<float>(p0 / cols, p0 % cols);
-    require(std::isfinite(value), "goal mask at (row {}, col {}) = {}: expected a finite cost", p0 / cols, p0 % cols,
-            value);
-    const int id = static_cast<int>(out.size());
-    double sum_r = 0, sum_c = 0;
-    long long n = 0;
-    stack.assign(1, p0);
-    label[p0] = id;
-    while (!stack.empty()) {
-      const int p = stack.back();
-      stack.pop_back();
-      const int r = p / cols, c = p % cols;
-      sum_r += r;
-      sum_c += c;
-      ++n;
-      const int nr[4] = {r - 1, r + 1, r, r}, nc[4] = {c, c, c - 1, c + 1};
-      for (int k = 0; k < 4; ++k) {
-        if (nr[k] < 0 || nr[k] >= rows || nc[k] < 0 || nc[k] >= cols) continue;
-        const int q = nr[k] * cols + nc[k];
-        if (label[q] < 0 && goal_mask.at<float>(nr[k], nc[k]) == value) {
-          label[q] = id;
-          stack.push_back(q);
-        }
+  // Run-based labelling: runs of equal value per row, united with the equal-valued runs
+  // of the previous row they touch (4-connectivity). The root of a region is its first
+  // run in scan order, i.e. the one holding its first pixel in row-major order.
+  struct Run {
+    int row, c0, c1;  // inclusive columns
+    float value;
+    int parent;
+  };
+  std::vector<Run> runs;
+  runs.reserve(static_cast<std::size_t>(rows) * 4);
+  auto find = [&](int i) {
+    while (runs[i].parent != i) {
+      runs[i].parent = runs[runs[i].parent].parent;
+      i = runs[i].parent;
+    }
+    return i;
+  };
+  int prev_begin = 0, prev_end = 0;
+  for (int r = 0; r < rows; ++r) {
+    const float* g = goal_mask.ptr<float>(r);
+    const int begin = static_cast<int>(runs.size());
+    for (int c = 0; c < cols;) {
+      const float v = g[c];
+      require(std::isfinite(v), "goal mask at (row {}, col {}) = {}: expected a finite cost", r, c, v);
+      int e = c;
+      while (e + 1 < cols && g[e + 1] == v) ++e;
+      const int id = static_cast<int>(runs.size());
+      runs.push_back({r, c, e, v, id});
+      c = e + 1;
+    }
+    const int end = static_cast<int>(runs.size());
+    for (int i = begin, j = prev_begin; i < end; ++i) {
+      while (j < prev_end && runs[j].c1 < runs[i].c0) ++j;
+      for (int k = j; k < prev_end && runs[k].c0 <= runs[i].c1; ++k) {
+        if (runs[k].value != runs[i].value) continue;
+        const int a = find(i), b = find(k);
+        if (a != b) runs[std::max(a, b)].parent = std::min(a, b);
       }
     }
-    out.push_back({value, sum_c / n, sum_r / n});
+    prev_begin = begin;
+    prev_end = end;
   }
+  struct Acc {
+    double sum_r = 0, sum_c = 0;
+    long long n = 0;
+  };
+  std::vector<Acc> acc(runs.size());
+  for (int i = 0; i < static_cast<int>(runs.size()); ++i) {
+    const Run& run = runs[i];
+    const long long len = run.c1 - run.c0 + 1;
+    Acc& a = acc[find(i)];
+    a.n += len;
+    a.sum_r += static_cast<double>(run.row) * len;
+    a.sum_c += 0.5 * static_cast<double>(run.c0 + run.c1) * len;
+  }
+  std::vector<SegmentCost> out;
+  for (int i = 0; i < static_cast<int>(runs.size()); ++i)
+    if (runs[i].parent == i) out.push_back({runs[i].value, acc[i].sum_c / acc[i].n, acc[i].sum_r / acc[i].n});
   return out;
 }
 
