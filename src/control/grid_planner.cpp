@@ -23,35 +23,32 @@ const std::vector<BevCell>& GridPlanner::plan(const cv::Mat& cost, BevCell start
             "GridPlanner: cost at (row {}, col {}) = {}: expected finite and >= 0", i / cols, i % cols, w[i]);
 
   dist_.assign(n, std::numeric_limits<double>::infinity());
+  counter_.assign(n, 0);
   pred_.assign(n, -1);
+  heap_pos_.assign(n, -1);
   settled_.assign(n, 0);
   heap_.clear();
-  if (heap_.capacity() < static_cast<std::size_t>(8 * n + 1)) heap_.reserve(8 * n + 1);
+  if (heap_.capacity() < static_cast<std::size_t>(n)) heap_.reserve(n);
   path_.clear();
   if (path_.capacity() < static_cast<std::size_t>(n)) path_.reserve(n);
 
   static constexpr int kDx[8] = {-1, 0, 1, -1, 0, 1, 1, -1};
   static constexpr int kDy[8] = {-1, -1, -1, 0, 1, 0, 1, 1};
   const double diagonal = std::sqrt(2.0);
-  // Min-heap on (distance, counter): std heap algorithms keep the "largest" on top.
-  auto later = [](const HeapEntry& a, const HeapEntry& b) {
-    return a.dist > b.dist || (a.dist == b.dist && a.counter > b.counter);
-  };
   const int s = start.row * cols + start.col, g = goal.row * cols + goal.col;
   std::uint32_t counter = 0;
   dist_[s] = 0.0;
-  heap_.push_back({0.0, counter++, s});
+  counter_[s] = counter++;
+  heap_pos_[s] = 0;
+  heap_.push_back(s);
   expansions_ = 0;
   while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), later);
-    const HeapEntry top = heap_.back();
-    heap_.pop_back();
-    const int v = top.node;
-    if (settled_[v]) continue;
+    const int v = popMin();
     settled_[v] = 1;
     ++expansions_;
     if (v == g) break;
     const int vx = v % cols, vy = v / cols;
+    const double dv = dist_[v];
     for (int k = 0; k < 8; ++k) {
       const int ux = vx + kDx[k], uy = vy + kDy[k];
       if (ux < 0 || ux >= cols || uy < 0 || uy >= rows) continue;
@@ -60,12 +57,16 @@ const std::vector<BevCell>& GridPlanner::plan(const cv::Mat& cost, BevCell start
       const double step = (kDx[k] != 0 && kDy[k] != 0) ? diagonal : 1.0;
       const int charged = rule == EdgeCostRule::kEnteredCell ? u : std::min(u, v);
       const double weight = static_cast<double>(w[charged]) + step;
-      const double d = top.dist + weight;
+      const double d = dv + weight;
       if (d < dist_[u]) {
         dist_[u] = d;
+        counter_[u] = counter++;
         pred_[u] = v;
-        heap_.push_back({d, counter++, u});
-        std::push_heap(heap_.begin(), heap_.end(), later);
+        if (heap_pos_[u] < 0) {
+          heap_pos_[u] = static_cast<std::int32_t>(heap_.size());
+          heap_.push_back(u);
+        }
+        siftUp(u);
       }
     }
   }
@@ -73,6 +74,43 @@ const std::vector<BevCell>& GridPlanner::plan(const cv::Mat& cost, BevCell start
   for (int v = g; v != -1; v = pred_[v]) path_.push_back({v / cols, v % cols});
   std::reverse(path_.begin(), path_.end());
   return path_;
+}
+
+void GridPlanner::siftUp(std::int32_t node) {
+  std::int32_t i = heap_pos_[node];
+  while (i > 0) {
+    const std::int32_t parent = (i - 1) / 2;
+    const std::int32_t p = heap_[parent];
+    if (!before(node, p)) break;
+    heap_[i] = p;
+    heap_pos_[p] = i;
+    i = parent;
+  }
+  heap_[i] = node;
+  heap_pos_[node] = i;
+}
+
+std::int32_t GridPlanner::popMin() {
+  const std::int32_t top = heap_[0];
+  heap_pos_[top] = -1;
+  const std::int32_t last = heap_.back();
+  heap_.pop_back();
+  const std::int32_t size = static_cast<std::int32_t>(heap_.size());
+  if (size > 0) {
+    std::int32_t i = 0;
+    while (true) {
+      std::int32_t child = 2 * i + 1;
+      if (child >= size) break;
+      if (child + 1 < size && before(heap_[child + 1], heap_[child])) ++child;
+      if (!before(heap_[child], last)) break;
+      heap_[i] = heap_[child];
+      heap_pos_[heap_[i]] = i;
+      i = child;
+    }
+    heap_[i] = last;
+    heap_pos_[last] = i;
+  }
+  return top;
 }
 
 }  // namespace tango::control

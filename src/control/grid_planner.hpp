@@ -34,15 +34,20 @@ class GridPlanner {
   int expansions() const { return expansions_; }   // cells settled by the last call
 
  private:
-  struct HeapEntry {
-    double dist;
-    std::uint32_t counter;
-    std::int32_t node;
-  };
+  // An indexed binary heap keyed by (dist_, counter_) with decrease-key: it pops in the
+  // same order as networkx's lazy heap (its live entries are exactly these keys).
+  bool before(std::int32_t a, std::int32_t b) const {
+    return dist_[a] < dist_[b] || (dist_[a] == dist_[b] && counter_[a] < counter_[b]);
+  }
+  void siftUp(std::int32_t node);
+  std::int32_t popMin();
+
   std::vector<double> dist_;
+  std::vector<std::uint32_t> counter_;
   std::vector<std::int32_t> pred_;
+  std::vector<std::int32_t> heap_pos_;  // -1: not queued
   std::vector<std::uint8_t> settled_;
-  std::vector<HeapEntry> heap_;
+  std::vector<std::int32_t> heap_;
   std::vector<BevCell> path_;
   double path_cost_ = 0.0;
   int expansions_ = 0;

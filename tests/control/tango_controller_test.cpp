@@ -48,7 +48,9 @@ TEST(TangoController, ObstacleAheadLeftBendsThePathRight) {
     EXPECT_EQ(out.tango.goal.cell.row, 21);  // floor(3.0 / 0.125) - 3
     // Obstacle rows floor(1.0 / 0.125) - 3 = 5 to 7 cover cols up to floor(0.1 / 0.125) + 40 = 40.
     for (const BevCell& cell : out.tango.cells)
-      if (cell.row >= 5 && cell.row <= 7) EXPECT_GT(cell.col, 41) << "compat " << compat << " row " << cell.row;
+      if (cell.row >= 5 && cell.row <= 7) {
+        EXPECT_GT(cell.col, 41) << "compat " << compat << " row " << cell.row;
+      }
     EXPECT_GT(out.command.yaw_rad, 0.0) << "compat " << compat;  // turn right
   }
 }
