@@ -101,12 +101,13 @@ void projectToBev(const cv::Mat& depth, const cv::Mat& traversable, const BevRay
   }
 
   const int rows = config.rows(), cols = config.cols();
-  // One byte per cell while projecting: bit 0 = a traversable point fell in, bit 1 = a
-  // non-traversable one (branch-free stores).
+  // Traversable hits go to `free`, others to `occupied`; free &= !occupied at the end.
   out.free.create(rows, cols, CV_8UC1);
   out.occupied.create(rows, cols, CV_8UC1);
   out.free.setTo(0);
+  out.occupied.setTo(0);
   std::uint8_t* hits = out.free.ptr<std::uint8_t>();
+  std::uint8_t* occ_hits = out.occupied.ptr<std::uint8_t>();
 
   const CellIndexer index(config.cell_size_m);
   const double xh = config.x_half_width_m, zmax = config.z_max_m, ymax = config.y_max_m;
@@ -131,14 +132,11 @@ void projectToBev(const cv::Mat& depth, const cv::Mat& traversable, const BevRay
       const int col = index(x) + col_shift;
       if (col < 0 || col >= cols) continue;
       ++used;
-      hits[row * cols + col] |= static_cast<std::uint8_t>(tp[c] ? 1 : 2);
+      // Plain stores (no read-modify-write chain between pixels of the same cell).
+      (tp[c] ? hits : occ_hits)[row * cols + col] = 1;
     }
   }
-  std::uint8_t* occ = out.occupied.ptr<std::uint8_t>();
-  for (int i = 0; i < rows * cols; ++i) {
-    occ[i] = static_cast<std::uint8_t>(hits[i] >> 1);
-    hits[i] = static_cast<std::uint8_t>(hits[i] == 1);
-  }
+  for (int i = 0; i < rows * cols; ++i) hits[i] = static_cast<std::uint8_t>(hits[i] & (occ_hits[i] ^ 1));
   out.points_used = used;
 }
 
