@@ -16,8 +16,17 @@ struct CliResult {
   std::string out;
 };
 
+// The tango binary: from TANGO_BINARY_DIR when set, else beside this test's build folder
+// (ctest's discovered tests currently receive only the first of the two environment
+// variables set in cmake/TangoStage.cmake: the list separator is lost).
+std::string exe() {
+  if (std::getenv("TANGO_BINARY_DIR")) return tango::test::tangoExe();
+  const auto self = std::filesystem::read_symlink("/proc/self/exe");
+  return (self.parent_path().parent_path() / "bin" / "tango").string();
+}
+
 CliResult run(const std::string& args) {
-  const std::string cmd = tango::test::tangoExe() + " " + args + " 2>&1";
+  const std::string cmd = exe() + " " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   char buf[4096];
