@@ -22,20 +22,27 @@ const std::vector<BevCell>& GridPlanner::plan(const cv::Mat& cost, BevCell start
     require(w[i] >= 0.f && w[i] <= std::numeric_limits<float>::max(),
             "GridPlanner: cost at (row {}, col {}) = {}: expected finite and >= 0", i / cols, i % cols, w[i]);
 
-  dist_.assign(n, std::numeric_limits<double>::infinity());
-  counter_.assign(n, 0);
-  pred_.assign(n, -1);
-  heap_pos_.assign(n, -1);
-  settled_.assign(n, 0);
+  const int pc = cols + 2, pn = (rows + 2) * pc;  // padded grid
+  dist_.assign(pn, -std::numeric_limits<double>::infinity());
+  cost_.assign(pn, 0.f);
+  for (int r = 0; r < rows; ++r) {
+    std::fill_n(dist_.begin() + (r + 1) * pc + 1, cols, std::numeric_limits<double>::infinity());
+    std::copy_n(w + r * cols, cols, cost_.begin() + (r + 1) * pc + 1);
+  }
+  counter_.assign(pn, 0);
+  pred_.assign(pn, -1);
+  heap_pos_.assign(pn, -1);
   heap_.clear();
   if (heap_.capacity() < static_cast<std::size_t>(n)) heap_.reserve(n);
   path_.clear();
   if (path_.capacity() < static_cast<std::size_t>(n)) path_.reserve(n);
 
-  static constexpr int kDx[8] = {-1, 0, 1, -1, 0, 1, 1, -1};
-  static constexpr int kDy[8] = {-1, -1, -1, 0, 1, 0, 1, 1};
+  // Neighbour scan order of networkx's adjacency (spec §11.5) as padded-index offsets.
+  const int offset[8] = {-pc - 1, -pc, -pc + 1, -1, pc, 1, pc + 1, pc - 1};
   const double diagonal = std::sqrt(2.0);
-  const int s = start.row * cols + start.col, g = goal.row * cols + goal.col;
+  const double step[8] = {diagonal, 1.0, diagonal, 1.0, 1.0, 1.0, diagonal, diagonal};
+  const bool entered = rule == EdgeCostRule::kEnteredCell;
+  const int s = (start.row + 1) * pc + start.col + 1, g = (goal.row + 1) * pc + goal.col + 1;
   std::uint32_t counter = 0;
   dist_[s] = 0.0;
   counter_[s] = counter++;
@@ -44,19 +51,15 @@ const std::vector<BevCell>& GridPlanner::plan(const cv::Mat& cost, BevCell start
   expansions_ = 0;
   while (!heap_.empty()) {
     const int v = popMin();
-    settled_[v] = 1;
     ++expansions_;
     if (v == g) break;
-    const int vx = v % cols, vy = v / cols;
     const double dv = dist_[v];
     for (int k = 0; k < 8; ++k) {
-      const int ux = vx + kDx[k], uy = vy + kDy[k];
-      if (ux < 0 || ux >= cols || uy < 0 || uy >= rows) continue;
-      const int u = uy * cols + ux;
-      if (settled_[u]) continue;
-      const double step = (kDx[k] != 0 && kDy[k] != 0) ? diagonal : 1.0;
-      const int charged = rule == EdgeCostRule::kEnteredCell ? u : std::min(u, v);
-      const double weight = static_cast<double>(w[charged]) + step;
+      const int u = v + offset[k];
+      // Settled cells and the border never improve (costs >= 0; the border is at -inf),
+      // as networkx skips settled nodes. Padded order is row-major order, so min(u, v)
+      // is the lower-index endpoint of the reference's graph.
+      const double weight = static_cast<double>(cost_[entered ? u : std::min(u, v)]) + step[k];
       const double d = dv + weight;
       if (d < dist_[u]) {
         dist_[u] = d;
@@ -71,7 +74,7 @@ const std::vector<BevCell>& GridPlanner::plan(const cv::Mat& cost, BevCell start
     }
   }
   path_cost_ = dist_[g];
-  for (int v = g; v != -1; v = pred_[v]) path_.push_back({v / cols, v % cols});
+  for (int v = g; v != -1; v = pred_[v]) path_.push_back({v / pc - 1, v % pc - 1});
   std::reverse(path_.begin(), path_.end());
   return path_;
 }

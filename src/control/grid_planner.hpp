@@ -42,11 +42,13 @@ class GridPlanner {
   void siftUp(std::int32_t node);
   std::int32_t popMin();
 
+  // Per cell of the grid padded by one cell on each side (border cells have distance
+  // -inf, so no relaxation ever enters them: no bounds checks in the inner loop).
   std::vector<double> dist_;
   std::vector<std::uint32_t> counter_;
   std::vector<std::int32_t> pred_;
   std::vector<std::int32_t> heap_pos_;  // -1: not queued
-  std::vector<std::uint8_t> settled_;
+  std::vector<float> cost_;             // padded copy of the cost grid
   std::vector<std::int32_t> heap_;
   std::vector<BevCell> path_;
   double path_cost_ = 0.0;
