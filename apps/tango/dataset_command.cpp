@@ -1,0 +1,76 @@
+// `tango dataset make|check`: build the benchmark episode dataset, or validate one.
+#include <spdlog/spdlog.h>
+#include <tbb/global_control.h>
+
+#include <memory>
+#include <optional>
+
+#include "command_registry.hpp"
+#include "core/config.hpp"
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "sim/dataset.hpp"
+#include "sim/dataset_maker.hpp"
+
+namespace tango::app {
+namespace {
+
+struct MakeOptions {
+  std::string out;
+  std::string config_file;
+  std::vector<std::string> overrides;
+  std::optional<int> houses, episodes_per_house;
+  std::optional<std::uint64_t> seed;
+  int threads = 0;
+  bool quiet = false;
+};
+
+void runMake(const MakeOptions& o) {
+  sim::DatasetConfig config;
+  if (!o.config_file.empty()) loadYamlFile(config, o.config_file);
+  applyOverrides(config, o.overrides);
+  if (o.houses) config.houses = *o.houses;
+  if (o.episodes_per_house) config.episodes_per_house = *o.episodes_per_house;
+  if (o.seed) config.seed = *o.seed;
+  config.validate();
+  require(o.threads >= 0, "--threads = {}: expected >= 0 (0 = all cores)", o.threads);
+  std::optional<tbb::global_control> limit;
+  if (o.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, o.threads);
+  ProgressBar bar(static_cast<std::size_t>(config.houses) * config.episodes_per_house, "dataset", !o.quiet);
+  const sim::DatasetIndex index = sim::makeDataset(o.out, config, [&] { bar.tick(); });
+  bar.finish();
+  std::printf("wrote %zu episodes from %zu houses (%zu house seeds skipped) to %s\n", index.episodes.size(),
+              index.house_seeds.size(), index.skipped_house_seeds.size(), o.out.c_str());
+}
+
+void runCheck(const std::string& dir) {
+  const sim::DatasetIndex index = sim::loadDatasetIndex(dir);
+  std::size_t frames = 0;
+  for (const auto& name : index.episodes) frames += sim::loadEpisodeFolder(std::filesystem::path(dir) / name).frames.size();
+  std::printf("%s: %zu episodes, %zu teach images, all valid\n", dir.c_str(), index.episodes.size(), frames);
+}
+
+const CommandRegistrar kRegistrar("dataset", [](CLI::App& app) {
+  auto* group = app.add_subcommand("dataset", "episode datasets (teach runs, start poses, goals)");
+  group->require_subcommand(1);
+
+  auto make_opts = std::make_shared<MakeOptions>();
+  auto* make = group->add_subcommand("make", "generate houses, episodes and teach images");
+  make->add_option("--out", make_opts->out, "output folder (new, empty, or an earlier dataset)")->required();
+  make->add_option("--houses", make_opts->houses, "houses (default 36)");
+  make->add_option("--episodes-per-house", make_opts->episodes_per_house, "episodes per house (default 3)");
+  make->add_option("--seed", make_opts->seed, "dataset seed (default 0)");
+  make->add_option("--config", make_opts->config_file, "YAML file with dataset settings");
+  make->add_option("--set", make_opts->overrides, "override a setting: key=value (e.g. episode.max_poses=120)");
+  make->add_option("--threads", make_opts->threads, "worker threads (0 = all cores)");
+  make->add_flag("-q,--quiet", make_opts->quiet, "no progress bar");
+  make->callback([make_opts] { runMake(*make_opts); });
+
+  auto check_dir = std::make_shared<std::string>();
+  auto* check = group->add_subcommand("check", "load and validate every episode of a dataset");
+  check->add_option("dir", *check_dir, "dataset folder")->required();
+  check->callback([check_dir] { runCheck(*check_dir); });
+});
+
+}  // namespace
+}  // namespace tango::app

@@ -1,0 +1,111 @@
+#include "sim/dataset_maker.hpp"
+
+#include <spdlog/spdlog.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <optional>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "sim/episode_generator.hpp"
+#include "sim/json_fields.hpp"
+
+namespace fs = std::filesystem;
+
+namespace tango::sim {
+
+void DatasetConfig::validate() const {
+  require(houses >= 1 && houses <= 100000, "dataset.houses = {}: expected in [1, 100000]", houses);
+  require(episodes_per_house >= 1 && episodes_per_house <= 100, "dataset.episodes_per_house = {}: expected in [1, 100]",
+          episodes_per_house);
+  require(max_skipped_houses >= 0, "dataset.max_skipped_houses = {}: expected >= 0", max_skipped_houses);
+  house.validate();
+  navmesh.validate();
+  render.validate();
+  episode.validate();
+}
+
+std::vector<std::string> makeHouseEpisodes(const fs::path& dir, std::uint64_t house_seed, const std::string& label,
+                                           const DatasetConfig& config, const DatasetProgress& progress) {
+  const Scene scene = generateHouse(house_seed, config.house);
+  const NavMesh navmesh = NavMesh::build(scene, config.navmesh);
+  const Renderer renderer(scene, config.render);
+  SceneRef ref;
+  ref.kind = SceneRef::Kind::kHouse;
+  ref.house_seed = house_seed;
+  ref.house = config.house;
+  const EpisodeSceneContext ctx{scene, navmesh, renderer, ref, label};
+  std::vector<Episode> episodes =
+      generateEpisodes(ctx, config.episodes_per_house, deriveSeed(house_seed, 1), config.episode);
+  std::vector<std::string> names;
+  try {
+    for (Episode& e : episodes) {
+      const std::vector<Observation> frames = renderTeachRun(renderer, e);
+      e.alt_goal = selectAltGoal(scene, navmesh, e, frames, config.episode);
+      saveEpisode(dir / e.id, e, frames);
+      names.push_back(e.id);
+      if (progress) progress();
+    }
+  } catch (...) {
+    for (const auto& n : names) fs::remove_all(dir / n);
+    throw;
+  }
+  return names;
+}
+
+DatasetIndex makeDataset(const fs::path& out, const DatasetConfig& config, const DatasetProgress& progress) {
+  config.validate();
+  if (fs::exists(out)) {
+    require(fs::is_directory(out), "dataset output '{}' is a file: expected a new or empty folder", out.string());
+    require(fs::is_empty(out) || fs::is_regular_file(out / "dataset.json"),
+            "dataset output '{}' is a non-empty folder without dataset.json: expected a new, empty or dataset folder",
+            out.string());
+  }
+  AtomicDir tmp(out);
+  DatasetIndex index;
+  index.seed = config.seed;
+  index.houses = config.houses;
+  index.episodes_per_house = config.episodes_per_house;
+  index.config_json = configToJson(config).dump();
+
+  std::uint64_t next = 0;
+  std::string last_reason = "-";
+  while (static_cast<int>(index.house_seeds.size()) < config.houses) {
+    const int need = config.houses - static_cast<int>(index.house_seeds.size());
+    std::vector<std::optional<std::vector<std::string>>> made(need);
+    std::vector<std::string> why(need);
+    tbb::parallel_for(0, need, [&](int i) {
+      const std::uint64_t k = next + static_cast<std::uint64_t>(i);
+      try {
+        made[i] = makeHouseEpisodes(tmp.path(), deriveSeed(config.seed, k), fmt::format("house{:04d}", k), config,
+                                    progress);
+      } catch (const Error& e) {
+        why[i] = e.what();
+      }
+    });
+    for (int i = 0; i < need; ++i) {
+      const std::uint64_t house_seed = deriveSeed(config.seed, next + static_cast<std::uint64_t>(i));
+      if (made[i]) {
+        index.house_seeds.push_back(house_seed);
+        index.episodes.insert(index.episodes.end(), made[i]->begin(), made[i]->end());
+      } else {
+        spdlog::warn("house candidate {} (seed {}) skipped: {}", next + i, house_seed, why[i]);
+        index.skipped_house_seeds.push_back(house_seed);
+        last_reason = why[i];
+      }
+    }
+    next += static_cast<std::uint64_t>(need);
+    require(static_cast<int>(index.skipped_house_seeds.size()) <= config.max_skipped_houses,
+            "dataset: {} house candidates unusable (more than dataset.max_skipped_houses = {}) with {} of {} houses "
+            "made; last reason: {}",
+            index.skipped_house_seeds.size(), config.max_skipped_houses, index.house_seeds.size(), config.houses,
+            last_reason);
+  }
+  std::sort(index.episodes.begin(), index.episodes.end());
+  saveDatasetIndex(tmp.path(), index);
+  tmp.commit();
+  return index;
+}
+
+}  // namespace tango::sim
