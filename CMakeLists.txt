@@ -25,7 +25,8 @@ find_package(assimp REQUIRED)
 find_package(Threads REQUIRED)
 include(cmake/Recast.cmake)
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC PR 105329).
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-restrict)
 
 include(cmake/TangoStage.cmake)
 add_subdirectory(src)

@@ -1,0 +1,46 @@
+#pragma once
+// One evaluated run (episode × controller × goal source × difficulty × goal kind) and
+// its JSON line in results.jsonl.
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+
+#include "eval/metrics.hpp"
+
+namespace tango::eval {
+
+// Identifies a run; results.jsonl holds at most one line per key.
+struct RunKey {
+  std::string episode_id;
+  std::string controller;   // robohop | tango | tango-noswitch
+  std::string goal_source;  // gt-metric | gt-topological | no-gt
+  std::string difficulty;   // easy | hard | full
+  std::string goals;        // teach | alt
+  int max_steps = 500;
+
+  std::string str() const;  // "episode|controller|goal_source|difficulty|goals|max_steps"
+  bool operator==(const RunKey&) const = default;
+};
+
+struct EpisodeResult {
+  RunKey key;
+  std::string perception;      // gt | classical | dnn (no-gt only)
+  Outcome outcome = Outcome::kError;
+  std::string error;           // message when outcome == kError
+  int steps = 0;               // actions taken
+  double start_geodesic_m = 0;
+  double final_geodesic_m = 0;
+  double path_length_m = 0;
+  double spl = 0;
+  int collisions = 0;
+  double fallback_fraction = 0;  // steps on the RoboHop fallback / steps (TANGO only)
+  double lost_fraction = 0;      // steps the localiser reported lost (no-gt)
+  double wall_time_s = 0;
+
+  bool success() const { return outcome == Outcome::kSuccess; }
+};
+
+nlohmann::json toJson(const EpisodeResult& result);
+// tango::Error naming the missing/ill-typed field.
+EpisodeResult episodeResultFromJson(const nlohmann::json& json);
+
+}  // namespace tango::eval

@@ -1,0 +1,28 @@
+#pragma once
+// Per-episode outcome and the navigation metrics of the paper and of habitat:
+// success within a geodesic radius, SPL (Anderson et al. 2018, the correct formula —
+// the reference's evaluation script inverts it, spec §15.2) and path length.
+#include <string>
+#include <vector>
+
+#include "core/geometry.hpp"
+
+namespace tango::eval {
+
+// Why an episode ended. An expected outcome, counted by the report.
+enum class Outcome { kSuccess, kExceededSteps, kError };
+const char* outcomeName(Outcome outcome);
+Outcome outcomeFromName(const std::string& name);  // tango::Error on unknown names
+
+// Sum of the xz displacements between consecutive positions (metres); height changes on
+// the navmesh are not travel.
+double pathLength(const std::vector<Vec3d>& positions);
+
+// Success weighted by path length: success · shortest / max(shortest, travelled).
+// 0 for failures; tango::Error on negative or non-finite lengths.
+double spl(bool success, double shortest_m, double travelled_m);
+
+// Soft SPL-like progress: 1 for success, else max(0, 1 - final / start) (spec §15.2).
+double progress(bool success, double start_geodesic_m, double final_geodesic_m);
+
+}  // namespace tango::eval

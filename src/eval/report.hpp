@@ -1,0 +1,39 @@
+#pragma once
+// Tables of the paper from results.jsonl: Table I (controller × goal source rows,
+// easy/hard/full success % and SPL), Table III (auto-switch vs none, hard, 250 steps),
+// Table IV (teach vs alt goals), each with episode counts; summary.csv has every
+// group; summary.png draws success % bars per controller and difficulty.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "eval/episode_result.hpp"
+
+namespace tango::eval {
+
+// Aggregate over the runs sharing everything but the episode.
+struct GroupStats {
+  std::string controller, goal_source, difficulty, goals;
+  int max_steps = 0;
+  int episodes = 0;
+  int successes = 0;
+  int errors = 0;
+  double success_pct = 0;
+  double mean_spl = 0;
+  double mean_steps = 0;
+  double mean_final_geodesic_m = 0;
+  double mean_collisions = 0;
+  double mean_fallback_fraction = 0;
+};
+
+std::vector<GroupStats> groupResults(const std::vector<EpisodeResult>& results);
+
+// Markdown with the three tables (a table is omitted when no run matches it).
+std::string summaryMarkdown(const std::vector<GroupStats>& groups);
+std::string summaryCsv(const std::vector<GroupStats>& groups);
+
+// Writes summary.md, summary.csv and summary.png into `dir` (atomically) from
+// dir/results.jsonl. tango::Error if there is no results file.
+void writeReport(const std::filesystem::path& dir);
+
+}  // namespace tango::eval

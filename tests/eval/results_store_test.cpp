@@ -1,0 +1,100 @@
+#include "eval/results_store.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "eval/report.hpp"
+#include "test_util.hpp"
+
+namespace tango::eval {
+namespace {
+
+EpisodeResult makeResult(const std::string& episode, const std::string& controller, const std::string& difficulty,
+                         bool success, double spl_value) {
+  EpisodeResult r;
+  r.key = {episode, controller, "gt-metric", difficulty, "teach", 500};
+  r.perception = "gt";
+  r.outcome = success ? Outcome::kSuccess : Outcome::kExceededSteps;
+  r.steps = success ? 120 : 500;
+  r.start_geodesic_m = 3.0;
+  r.final_geodesic_m = success ? 0.9 : 2.5;
+  r.path_length_m = 4.0;
+  r.spl = spl_value;
+  return r;
+}
+
+TEST(ResultsStore, ResumesWithoutLossOrDuplicates) {
+  const auto dir = test::tempDir("store");
+  {
+    ResultsStore store(dir / "results.jsonl");
+    store.append(makeResult("a", "tango", "easy", true, 0.75));
+    store.append(makeResult("b", "tango", "easy", false, 0.0));
+    EXPECT_THROW(store.append(makeResult("a", "tango", "easy", true, 0.75)), Error);
+  }
+  ResultsStore again(dir / "results.jsonl");
+  EXPECT_TRUE(again.contains(makeResult("a", "tango", "easy", true, 0).key));
+  EXPECT_FALSE(again.contains(makeResult("a", "robohop", "easy", true, 0).key));
+  again.append(makeResult("c", "tango", "easy", true, 1.0));
+  const auto all = readResults(dir / "results.jsonl");
+  ASSERT_EQ(all.size(), 3u);
+  EXPECT_EQ(all[0].key.episode_id, "a");
+  EXPECT_DOUBLE_EQ(all[0].spl, 0.75);
+  EXPECT_EQ(all[2].key.episode_id, "c");
+}
+
+TEST(ResultsStore, DropsTornLastLineOnly) {
+  const auto dir = test::tempDir("torn");
+  {
+    ResultsStore store(dir / "results.jsonl");
+    store.append(makeResult("a", "tango", "easy", true, 0.5));
+  }
+  // Simulate a process killed mid-write of the second line.
+  std::string bytes = test::readBytes(dir / "results.jsonl");
+  test::writeBytes(dir / "results.jsonl", bytes + bytes.substr(0, 25));
+  ResultsStore store(dir / "results.jsonl");
+  EXPECT_EQ(store.results().size(), 1u);
+  store.append(makeResult("b", "tango", "easy", true, 0.5));
+  EXPECT_EQ(readResults(dir / "results.jsonl").size(), 2u);
+
+  // A damaged line in the middle is an error, not silently skipped.
+  test::writeBytes(dir / "bad.jsonl", bytes + "{not json}\n" + bytes);
+  EXPECT_THROW(ResultsStore(dir / "bad.jsonl"), Error);
+  test::writeBytes(dir / "missing.jsonl", "{\"episode\": \"a\"}\n");
+  EXPECT_THROW(readResults(dir / "missing.jsonl"), Error);
+}
+
+TEST(Report, TableOneCountsAndPercentages) {
+  std::vector<EpisodeResult> rs{makeResult("a", "tango", "hard", true, 0.8), makeResult("b", "tango", "hard", false, 0),
+                                makeResult("c", "tango", "hard", true, 0.6), makeResult("a", "robohop", "hard", false, 0)};
+  const auto groups = groupResults(rs);
+  ASSERT_EQ(groups.size(), 2u);
+  // robohop sorts before tango, as in the paper's table.
+  EXPECT_EQ(groups[0].controller, "robohop");
+  EXPECT_EQ(groups[1].episodes, 3);
+  EXPECT_EQ(groups[1].successes, 2);
+  EXPECT_NEAR(groups[1].success_pct, 66.667, 1e-3);
+  EXPECT_NEAR(groups[1].mean_spl, (0.8 + 0.6) / 3, 1e-12);
+  const std::string md = summaryMarkdown(groups);
+  EXPECT_NE(md.find("| gt-metric / tango | 66.7 (2/3), SPL 0.47 |"), std::string::npos) << md;
+  EXPECT_NE(summaryCsv(groups).find("tango,gt-metric,hard,teach,500,3,2,66.67"), std::string::npos);
+}
+
+TEST(Report, WritesFilesFromResults) {
+  const auto dir = test::tempDir("report");
+  EXPECT_THROW(writeReport(dir), Error);
+  {
+    ResultsStore store(dir / "results.jsonl");
+    store.append(makeResult("a", "tango", "easy", true, 0.9));
+    auto r = makeResult("a", "tango-noswitch", "hard", false, 0);
+    r.key.max_steps = 250;
+    store.append(r);
+  }
+  writeReport(dir);
+  for (const char* f : {"summary.md", "summary.csv", "summary.png"}) EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  EXPECT_NE(test::readBytes(dir / "summary.md").find("Table III"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tango::eval
