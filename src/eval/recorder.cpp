@@ -1,0 +1,123 @@
+#include "eval/recorder.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "core/error.hpp"
+
+namespace tango::eval {
+namespace {
+
+cv::Mat tile(const cv::Mat& bgr, cv::Size size, const std::string& title) {
+  cv::Mat out(size, CV_8UC3, cv::Scalar(40, 40, 40));
+  if (!bgr.empty()) {
+    cv::Mat resized;
+    cv::resize(bgr, resized, size, 0, 0, cv::INTER_NEAREST);
+    resized.copyTo(out);
+  }
+  cv::putText(out, title, {4, 14}, cv::FONT_HERSHEY_SIMPLEX, 0.42, {0, 0, 0}, 3, cv::LINE_AA);
+  cv::putText(out, title, {4, 14}, cv::FONT_HERSHEY_SIMPLEX, 0.42, {255, 255, 255}, 1, cv::LINE_AA);
+  return out;
+}
+
+}  // namespace
+
+cv::Mat colorizeIds(const cv::Mat& ids) {
+  require(ids.type() == CV_32SC1, "colorizeIds: type {}: expected CV_32SC1", ids.type());
+  cv::Mat out(ids.size(), CV_8UC3);
+  for (int r = 0; r < ids.rows; ++r)
+    for (int c = 0; c < ids.cols; ++c) {
+      const int id = ids.at<int>(r, c);
+      if (id <= 0) {
+        out.at<cv::Vec3b>(r, c) = {0, 0, 0};
+        continue;
+      }
+      const std::uint32_t h = static_cast<std::uint32_t>(id) * 2654435761u;
+      out.at<cv::Vec3b>(r, c) = {static_cast<uchar>(64 + (h & 0xbf)), static_cast<uchar>(64 + ((h >> 8) & 0xbf)),
+                                 static_cast<uchar>(64 + ((h >> 16) & 0xbf))};
+    }
+  return out;
+}
+
+cv::Mat colorizeGoalMask(const cv::Mat& goal_mask) {
+  require(goal_mask.type() == CV_32FC1, "colorizeGoalMask: type {}: expected CV_32FC1", goal_mask.type());
+  double max_known = 0.0;
+  for (int r = 0; r < goal_mask.rows; ++r)
+    for (int c = 0; c < goal_mask.cols; ++c) {
+      const float v = goal_mask.at<float>(r, c);
+      if (v < 99.f) max_known = std::max(max_known, static_cast<double>(v));
+    }
+  cv::Mat scaled(goal_mask.size(), CV_8UC1);
+  for (int r = 0; r < goal_mask.rows; ++r)
+    for (int c = 0; c < goal_mask.cols; ++c) {
+      const float v = goal_mask.at<float>(r, c);
+      scaled.at<uchar>(r, c) = v >= 99.f ? 0 : static_cast<uchar>(255.0 - 215.0 * (max_known > 0 ? v / max_known : 0));
+    }
+  cv::Mat out;
+  cv::applyColorMap(scaled, out, cv::COLORMAP_INFERNO);
+  for (int r = 0; r < goal_mask.rows; ++r)
+    for (int c = 0; c < goal_mask.cols; ++c)
+      if (goal_mask.at<float>(r, c) >= 99.f) out.at<cv::Vec3b>(r, c) = {90, 90, 90};
+  return out;
+}
+
+cv::Mat composeStepPanel(const StepPanelInputs& in) {
+  require(!in.rgb.empty() && in.rgb.type() == CV_8UC3, "step panel: rgb must be CV_8UC3");
+  const cv::Size size = in.rgb.size();
+  cv::Mat rgb_bgr;
+  cv::cvtColor(in.rgb, rgb_bgr, cv::COLOR_RGB2BGR);
+  cv::Mat trav;
+  if (!in.traversable.empty()) {
+    trav = rgb_bgr.clone();
+    for (int r = 0; r < trav.rows; ++r)
+      for (int c = 0; c < trav.cols; ++c)
+        if (in.traversable.at<uchar>(r, c)) trav.at<cv::Vec3b>(r, c) = trav.at<cv::Vec3b>(r, c) / 2 + cv::Vec3b(0, 127, 0);
+  }
+  const cv::Mat tiles[6] = {tile(rgb_bgr, size, "rgb"),
+                            tile(in.instances.empty() ? cv::Mat() : colorizeIds(in.instances), size, "segments"),
+                            tile(in.goal_mask.empty() ? cv::Mat() : colorizeGoalMask(in.goal_mask), size, "goal mask"),
+                            tile(trav, size, "traversable"),
+                            tile(in.controller, size, "controller"),
+                            tile(cv::Mat(), size, "")};
+  cv::Mat top, bottom, panel;
+  cv::hconcat(std::vector<cv::Mat>{tiles[0], tiles[1], tiles[2]}, top);
+  cv::hconcat(std::vector<cv::Mat>{tiles[3], tiles[4], tiles[5]}, bottom);
+  cv::vconcat(top, bottom, panel);
+  // The sixth tile holds the caption.
+  cv::putText(panel, in.caption, {2 * size.width + 6, size.height + 30}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
+              {255, 255, 255}, 1, cv::LINE_AA);
+  return panel;
+}
+
+struct EpisodeRecorder::Video {
+  cv::VideoWriter writer;
+};
+
+EpisodeRecorder::EpisodeRecorder(std::filesystem::path dir, double fps)
+    : out_(std::move(dir)), fps_(fps), video_(std::make_unique<Video>()) {
+  require(fps > 0 && fps <= 120, "recorder fps = {}: expected in (0, 120]", fps);
+}
+
+EpisodeRecorder::~EpisodeRecorder() = default;
+
+void EpisodeRecorder::add(const cv::Mat& panel) {
+  require(panel.type() == CV_8UC3, "recorder: panel must be CV_8UC3 BGR");
+  if (frames_ == 0) {
+    video_->writer.open((out_.path() / "episode.mp4").string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps_,
+                        panel.size());
+    require(video_->writer.isOpened(), "cannot open an mp4v video writer in '{}'", out_.path().string());
+  }
+  writeImageAtomic(out_.path() / "frames" / fmt::format("{:04d}.png", frames_), panel);
+  video_->writer.write(panel);
+  ++frames_;
+}
+
+void EpisodeRecorder::finish() {
+  video_->writer.release();
+  out_.commit();
+}
+
+}  // namespace tango::eval
