@@ -2,6 +2,18 @@
 // Navigation mesh built with Recast from a Scene's triangles, queried with Detour
 // (the library habitat-sim's PathFinder uses). Recast/Detour types stay in the .cpp.
 // All const queries are safe to call concurrently from several threads.
+//
+// What Recast makes of a scene (as in habitat):
+// - Every triangle is an obstacle; a triangle is also floor if it faces up, i.e. its
+//   normal (v1-v0)×(v2-v0) is within agent_max_slope_deg of +y (counter-clockwise seen
+//   from above). Ceilings must face down.
+// - The walkable area shrinks by agent_radius_m plus about one cell (cell_size_m) from
+//   every wall and floor edge; regions under region_min_size² cells are dropped.
+// - Navmesh heights lie on top of the floor voxel: up to cell_height_m (0.2 m by
+//   default) above the floor geometry. Snapped points, random points and tryStep results
+//   carry that height.
+// Queries project points onto the mesh as habitat's projectToPoly does: the nearest
+// polygon within ±2 m in x and z and ±4 m in y.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -60,33 +72,43 @@ struct StepResult {
 
 class NavMesh {
  public:
-  // tango::Error if the scene yields no navigable polygons.
+  // tango::Error if the config or scene is invalid, the grid would exceed 1e8 cells, or the
+  // scene yields no navigable polygons.
   static NavMesh build(const Scene& scene, const NavMeshConfig& config = {});
   ~NavMesh();
   NavMesh(NavMesh&&) noexcept;
   NavMesh& operator=(NavMesh&&) noexcept;
 
-  // Point within `max_vertical_m` above/below a navmesh polygon that contains it in xz.
+  // Point within `max_vertical_m` above/below a navmesh polygon that contains it in xz
+  // (within 1 cm, habitat's isNavigable).
   bool isNavigable(const Vec3d& p, double max_vertical_m = 0.5) const;
-  // Nearest navmesh point (search box ±2 m in xz, ±2 m in y); nullopt if none.
+  // Nearest navmesh point (search box ±2 m in x/z, ±4 m in y); nullopt if none.
   std::optional<Vec3d> snap(const Vec3d& p) const;
-  // Geodesic (shortest path) length between the snapped points; +inf if unreachable.
+  // Geodesic (shortest path) length between the snapped points; +inf if either point does
+  // not snap, they lie on different islands, or Detour returns only a partial path.
   double geodesicDistance(const Vec3d& a, const Vec3d& b) const;
   // Straight-path corner points from a to b (empty if unreachable).
   std::vector<Vec3d> shortestPath(const Vec3d& a, const Vec3d& b) const;
-  // Uniform (area-weighted) random navigable point; deterministic for a seed.
+  // Uniform (area-weighted over the xz-projected detail triangles) random navigable point;
+  // the same seed gives the same point on every platform.
   Vec3d randomPoint(std::uint64_t seed) const;
-  Vec3d randomPoint(std::uint64_t seed, int island) const;  // restricted to an island
-  // Connected region id of the polygon under p; -1 if p is not on the navmesh.
+  Vec3d randomPoint(std::uint64_t seed, int island) const;  // restricted to an island; Error if out of range
+  // Connected region id (0..islandCount()-1, numbered at build) of the polygon p snaps to;
+  // -1 if p does not snap.
   int island(const Vec3d& p) const;
   int islandCount() const;
-  double islandArea(int island) const;  // m², xz-projected
+  double islandArea(int island) const;  // m², xz-projected; Error if out of range
   double navigableArea() const;         // m², all islands
   // Moves from `from` towards `to` along the surface, sliding along boundaries
-  // (Detour moveAlongSurface), as habitat's step filter.
+  // (Detour moveAlongSurface), as habitat's tryStep: the end point is put on the surface
+  // height; if `from` or `to` does not snap, or they snap to different islands, the agent
+  // stays at `from`. Query points with non-finite coordinates throw tango::Error.
   StepResult tryStep(const Vec3d& from, const Vec3d& to) const;
   // Top-down navigability grid (CV_8UC1, 255 navigable) of the box [x_min,x_max]×[z_min,z_max],
-  // rows = +z, cols = +x, sampled at pixel centres near height y_m (like habitat's get_topdown_view).
+  // rows = +z, cols = +x, floor((max-min)/metres_per_pixel) pixels each way, sampled at pixel
+  // centres with isNavigable(p, 0.5) at height y_m (like habitat's get_topdown_view).
+  // Save it with tango::writeImageAtomic(path.png, grid). Error on an empty/inverted box,
+  // metres_per_pixel <= 0 or more than 1e8 pixels.
   cv::Mat topDownGrid(double x_min, double z_min, double x_max, double z_max, double metres_per_pixel,
                       double y_m) const;
   const NavMeshConfig& config() const;
