@@ -1,0 +1,159 @@
+#include "sim/raster.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tango::sim::raster {
+
+int clipNear(const Vec3f in[3], float near, Vec3f out[4]) {
+  int n = 0;
+  for (int i = 0; i < 3; ++i) {
+    const Vec3f& a = in[i];
+    const Vec3f& b = in[(i + 1) % 3];
+    const bool a_in = a.z() >= near, b_in = b.z() >= near;
+    if (a_in) out[n++] = a;
+    if (a_in != b_in) {
+      const Vec3f& p = a_in ? a : b;  // inside vertex first: canonical cut point
+      const Vec3f& q = a_in ? b : a;
+      const float t = (near - p.z()) / (q.z() - p.z());
+      Vec3f cut = p + t * (q - p);
+      cut.z() = near;
+      out[n++] = cut;
+    }
+  }
+  return n;
+}
+
+void fillConvex(const Vec2f* poly, int n, const KeyPlane& plane, std::int32_t tri, int width, int height, float* key,
+                std::int32_t* ids) {
+  float area2 = 0.0f, y_lo = poly[0].y(), y_hi = poly[0].y();
+  for (int i = 0; i < n; ++i) {
+    const Vec2f& p = poly[i];
+    const Vec2f& q = poly[(i + 1) % n];
+    area2 += p.x() * q.y() - q.x() * p.y();
+    y_lo = std::min(y_lo, p.y());
+    y_hi = std::max(y_hi, p.y());
+  }
+  if (!(area2 != 0.0f)) return;
+  const float sign = area2 > 0.0f ? 1.0f : -1.0f;
+  // Edge i: E(x, y) = A x + B y + C >= 0 inside; negating (A, B, C) is exact, so an edge
+  // shared with a neighbour gives that neighbour the exact opposite function.
+  float ea[4], eb[4], ec[4], inv_a[4];
+  for (int i = 0; i < n; ++i) {
+    const Vec2f& p = poly[i];
+    const Vec2f& q = poly[(i + 1) % n];
+    ea[i] = sign * (p.y() - q.y());
+    eb[i] = sign * (q.x() - p.x());
+    ec[i] = sign * (p.x() * q.y() - p.y() * q.x());
+    inv_a[i] = ea[i] != 0.0f ? 1.0f / ea[i] : 0.0f;
+  }
+  const int r0 = std::max(0, static_cast<int>(std::ceil(std::max(y_lo, -1.0f))));
+  const int r1 = std::min(height - 1, static_cast<int>(std::floor(std::min(y_hi, static_cast<float>(height)))));
+  const float x_max = static_cast<float>(width - 1);
+  for (int r = r0; r <= r1; ++r) {
+    const float y = static_cast<float>(r);
+    float xl = 0.0f, xr = x_max;
+    bool empty = false;
+    for (int i = 0; i < n; ++i) {
+      const float num = -eb[i] * y - ec[i];  // E = 0 at x = num / A
+      if (ea[i] > 0.0f) {
+        xl = std::max(xl, num * inv_a[i]);
+      } else if (ea[i] < 0.0f) {
+        xr = std::min(xr, num * inv_a[i]);
+      } else if (num > 0.0f) {  // horizontal edge: B y + C < 0 means outside
+        empty = true;
+      }
+    }
+    if (empty || !(xl <= xr)) continue;
+    const int c0 = static_cast<int>(std::ceil(xl)), c1 = static_cast<int>(std::floor(xr));
+    float* kr = key + static_cast<std::size_t>(r) * width;
+    std::int32_t* ir = ids + static_cast<std::size_t>(r) * width;
+    const float k_row = plane.kv * y + plane.k0;
+    for (int c = c0; c <= c1; ++c) {
+      const float k = k_row + plane.ku * static_cast<float>(c);
+      const bool nearer = k > kr[c];
+      kr[c] = nearer ? k : kr[c];
+      ir[c] = nearer ? tri : ir[c];
+    }
+  }
+}
+
+PerspectiveView::PerspectiveView(const Eigen::Isometry3d& world_from_camera, const Intrinsics& k, float near_m)
+    : width(k.width),
+      height(k.height),
+      fx(static_cast<float>(k.fx)),
+      fy(static_cast<float>(k.fy)),
+      cx(static_cast<float>(k.cx)),
+      cy(static_cast<float>(k.cy)),
+      near(near_m) {
+  const Eigen::Matrix3d r_wc = world_from_camera.linear();
+  const Vec3d o = world_from_camera.translation();
+  camera_from_world = r_wc.transpose().cast<float>();
+  translation = (-(r_wc.transpose() * o)).cast<float>();
+  origin = o.cast<float>();
+  ray_du = (r_wc.col(0) / k.fx).cast<float>();
+  ray_dv = (r_wc.col(1) / k.fy).cast<float>();
+  ray0 = (r_wc.col(2) - r_wc.col(0) * (k.cx / k.fx) - r_wc.col(1) * (k.cy / k.fy)).cast<float>();
+}
+
+bool PerspectiveView::keyPlane(const Vec3f& n, float d, KeyPlane& out) const {
+  // Camera-frame plane n_c · x = d_c; along the ray z (x', y', 1): 1/z = n_c·(x', y', 1) / d_c.
+  const Vec3f nc = camera_from_world * n;
+  const float dc = d - n.dot(origin);
+  if (!(std::abs(dc) > 1e-7f)) return false;
+  out.ku = nc.x() / (fx * dc);
+  out.kv = nc.y() / (fy * dc);
+  out.k0 = (nc.z() - nc.x() * cx / fx - nc.y() * cy / fy) / dc;
+  return true;
+}
+
+int PerspectiveView::clipAndProject(const Vec3f tri[3], Vec2f out[4]) const {
+  Vec3f clipped[4];
+  const int n = clipNear(tri, near, clipped);
+  for (int i = 0; i < n; ++i) {
+    const float iz = 1.0f / clipped[i].z();
+    out[i] = {fx * clipped[i].x() * iz + cx, fy * clipped[i].y() * iz + cy};
+  }
+  return n;
+}
+
+bool PerspectiveView::boxVisible(const Eigen::AlignedBox3f& box) const {
+  // Outside if all corners are beyond one frustum plane (near, left, right, top, bottom).
+  int out_near = 0, out_l = 0, out_r = 0, out_t = 0, out_b = 0;
+  const float w = static_cast<float>(width), h = static_cast<float>(height);
+  for (int c = 0; c < 8; ++c) {
+    const Vec3f p = toView(box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)));
+    out_near += p.z() < near;
+    out_l += fx * p.x() + (cx + 0.5f) * p.z() < 0.0f;
+    out_r += fx * p.x() + (cx - w + 0.5f) * p.z() > 0.0f;
+    out_t += fy * p.y() + (cy + 0.5f) * p.z() < 0.0f;
+    out_b += fy * p.y() + (cy - h + 0.5f) * p.z() > 0.0f;
+  }
+  return out_near < 8 && out_l < 8 && out_r < 8 && out_t < 8 && out_b < 8;
+}
+
+TopDownView::TopDownView(float x_min_, float z_min_, float metres_per_pixel, float max_height_, int width_, int height_)
+    : width(width_), height(height_), x_min(x_min_), z_min(z_min_), mpp(metres_per_pixel), max_height(max_height_) {}
+
+bool TopDownView::keyPlane(const Vec3f& n, float d, KeyPlane& out) const {
+  // y = (d - nx x - nz z) / ny at x = x_min + (u + 0.5) mpp, z = z_min + (v + 0.5) mpp.
+  if (!(std::abs(n.y()) > 1e-6f)) return false;
+  out.ku = -n.x() * mpp / n.y();
+  out.kv = -n.z() * mpp / n.y();
+  out.k0 = (d - n.x() * (x_min + 0.5f * mpp) - n.z() * (z_min + 0.5f * mpp)) / n.y();
+  return true;
+}
+
+int TopDownView::clipAndProject(const Vec3f tri[3], Vec2f out[4]) const {
+  Vec3f clipped[4];
+  const int n = clipNear(tri, 0.0f, clipped);
+  for (int i = 0; i < n; ++i) out[i] = {(clipped[i].x() - x_min) / mpp - 0.5f, (clipped[i].y() - z_min) / mpp - 0.5f};
+  return n;
+}
+
+bool TopDownView::boxVisible(const Eigen::AlignedBox3f& box) const {
+  return box.min().y() <= max_height && box.max().x() >= x_min && box.min().x() <= x_min + width * mpp &&
+         box.max().z() >= z_min && box.min().z() <= z_min + height * mpp;
+}
+
+}  // namespace tango::sim::raster

@@ -1,0 +1,73 @@
+#pragma once
+// Rasterizer internals shared by the renderer's pinhole and top-down views (not part
+// of the public API; tested through sim::Renderer).
+//
+// A view maps world points to "view" coordinates (x, y, depth) where depth >= near is
+// the visible side, projects them to pixel coordinates (u = column, v = row, pixel
+// centres at integers), and gives for a plane n·p = d its "key": a value affine in
+// (u, v) that grows towards the viewer (1/z for the pinhole camera, height for the
+// top-down view), so depth testing and depth recovery need no vertex interpolation.
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <limits>
+
+#include "core/camera.hpp"
+#include "core/geometry.hpp"
+
+namespace tango::sim::raster {
+
+struct KeyPlane {
+  float ku = 0, kv = 0, k0 = 0;  // key(u, v) = ku u + kv v + k0
+};
+
+// Clips triangle `in` (view coordinates) to depth >= near; returns the vertex count
+// of `out` (0, 3 or 4). Cut points are interpolated from the inside vertex, so an edge
+// shared by two triangles is cut at bit-identical points.
+int clipNear(const Vec3f in[3], float near, Vec3f out[4]);
+
+// Fills the pixels whose centres lie in the convex polygon `poly` (n >= 3, either
+// winding) where the plane's key beats `key`, writing key and `tri`. Edges shared by
+// two polygons leave no gaps (exactly antisymmetric edge functions).
+void fillConvex(const Vec2f* poly, int n, const KeyPlane& plane, std::int32_t tri, int width, int height, float* key,
+                std::int32_t* ids);
+
+// Pinhole camera (core/camera.hpp) at world_from_camera.
+struct PerspectiveView {
+  static constexpr float kEmptyKey = 0.0f;
+  PerspectiveView(const Eigen::Isometry3d& world_from_camera, const Intrinsics& k, float near);
+
+  int width = 0, height = 0;
+  Eigen::Matrix3f camera_from_world;
+  Vec3f translation;  // camera_from_world translation
+  Vec3f origin;       // camera centre, world
+  float fx, fy, cx, cy, near;
+  Vec3f ray0, ray_du, ray_dv;  // world direction of the ray with camera z = 1 at (u, v): ray0 + u du + v dv
+
+  Vec3f toView(const Vec3f& p) const { return camera_from_world * p + translation; }
+  // > 0 when the camera is on the front side of the plane n·p = d (0: in the plane).
+  float frontSide(const Vec3f& n, float d) const { return n.dot(origin) - d; }
+  bool keyPlane(const Vec3f& n, float d, KeyPlane& out) const;
+  int clipAndProject(const Vec3f tri[3], Vec2f out[4]) const;
+  bool boxVisible(const Eigen::AlignedBox3f& box) const;
+};
+
+// Orthographic view from above of [x_min, x_min + width mpp] × [z_min, z_min + height mpp]
+// (rows = +z), keeping geometry below max_height. Key = height y.
+struct TopDownView {
+  static constexpr float kEmptyKey = -std::numeric_limits<float>::infinity();
+  TopDownView(float x_min, float z_min, float metres_per_pixel, float max_height, int width, int height);
+
+  int width = 0, height = 0;
+  float x_min, z_min, mpp, max_height;
+
+  Vec3f toView(const Vec3f& p) const { return {p.x(), p.z(), max_height - p.y()}; }
+  float frontSide(const Vec3f& n, float /*d*/) const { return n.y(); }
+  bool keyPlane(const Vec3f& n, float d, KeyPlane& out) const;
+  int clipAndProject(const Vec3f tri[3], Vec2f out[4]) const;
+  bool boxVisible(const Eigen::AlignedBox3f& box) const;
+  Vec3f worldPoint(int col, int row, float key) const {
+    return {x_min + (static_cast<float>(col) + 0.5f) * mpp, key, z_min + (static_cast<float>(row) + 0.5f) * mpp};
+  }
+};
+
+}  // namespace tango::sim::raster

@@ -1,0 +1,76 @@
+#pragma once
+// Procedural surface colours (SurfaceTexture) as functions of a point on a surface.
+// A surface is parametrised by the two world axes most parallel to it (tri-planar,
+// chosen per triangle by the renderer), so a texture looks the same from every
+// viewpoint and features (SIFT, ORB) match across nearby views.
+//
+// The noise is a fixed, tileable 256 x 256 multi-octave value-noise table (built once
+// from a hash, deterministic) sampled twice per point at two scales with per-seed
+// offsets: cheap enough for the renderer's per-pixel shading.
+#include <array>
+#include <cstdint>
+
+#include "sim/scene.hpp"
+
+namespace tango::sim {
+
+// A SurfaceTexture with its parameters converted for fast evaluation.
+struct PreparedTexture {
+  SurfaceTexture::Kind kind = SurfaceTexture::Kind::kNoise;
+  std::array<float, 3> base{};    // RGB 0..255
+  std::array<float, 3> delta{};   // accent - base
+  float inv_scale = 5.0f;         // 1 / scale_m
+  float fine_texels_per_m = 100;  // noise texels per metre, fine octave group
+  float coarse_texels_per_m = 30; // coarse octave group
+  float offset_s = 0, offset_t = 0, offset_s2 = 0, offset_t2 = 0;  // texels, from the seed
+  const float* table = nullptr;   // noiseTable()
+};
+
+constexpr int kNoiseTableSize = 256;  // texels per side, power of two
+// The shared noise table, kNoiseTableSize² values in [0, 1], row-major.
+const float* noiseTable();
+
+PreparedTexture prepareTexture(const SurfaceTexture& texture);
+
+// Noise value in [0, 1] of `tex` at surface coordinates (s, t), metres.
+inline float textureNoise(const PreparedTexture& tex, float s, float t) {
+  constexpr int kMask = kNoiseTableSize - 1;
+  // Nearest texel; offsets keep the arguments positive for any house-sized coordinate.
+  const int i0 = static_cast<int>(s * tex.fine_texels_per_m + tex.offset_s) & kMask;
+  const int j0 = static_cast<int>(t * tex.fine_texels_per_m + tex.offset_t) & kMask;
+  const int i1 = static_cast<int>(t * tex.coarse_texels_per_m + tex.offset_s2) & kMask;  // swapped axes
+  const int j1 = static_cast<int>(s * tex.coarse_texels_per_m + tex.offset_t2) & kMask;
+  return 0.55f * tex.table[j0 * kNoiseTableSize + i0] + 0.45f * tex.table[j1 * kNoiseTableSize + i1];
+}
+
+// Pattern weight in [0, 1] (0 = base colour, 1 = accent) at (s, t).
+inline float texturePattern(const PreparedTexture& tex, float s, float t) {
+  const float n = textureNoise(tex, s, t);
+  auto frac = [](float x) { return x - static_cast<float>(static_cast<int>(x + 4096.0f) - 4096); };
+  switch (tex.kind) {
+    case SurfaceTexture::Kind::kStripes:
+      return 0.55f * (frac(s * tex.inv_scale) < 0.5f ? 1.0f : 0.0f) + 0.45f * n;
+    case SurfaceTexture::Kind::kChecker: {
+      const int a = static_cast<int>(s * tex.inv_scale + 4096.0f) + static_cast<int>(t * tex.inv_scale + 4096.0f);
+      return 0.5f * static_cast<float>(a & 1) + 0.5f * n;
+    }
+    case SurfaceTexture::Kind::kWood: {
+      const float ring = frac(t * tex.inv_scale + 3.0f * n);
+      return 0.35f * n + 0.65f * (ring < 0.5f ? 2.0f * ring : 2.0f - 2.0f * ring);
+    }
+    case SurfaceTexture::Kind::kSpots: {
+      const float v = (n - 0.5f) * 6.0f;
+      return v < 0.0f ? 0.25f * n : (v > 1.0f ? 1.0f : v);
+    }
+    default:
+      return n;
+  }
+}
+
+// RGB (0..255, unshaded) of `tex` at (s, t); kVertexColor/kImage kinds give `base`.
+inline std::array<float, 3> textureColor(const PreparedTexture& tex, float s, float t) {
+  const float f = texturePattern(tex, s, t);
+  return {tex.base[0] + f * tex.delta[0], tex.base[1] + f * tex.delta[1], tex.base[2] + f * tex.delta[2]};
+}
+
+}  // namespace tango::sim

@@ -1,0 +1,250 @@
+#include "sim/renderer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/core.hpp>
+#include <numbers>
+#include <thread>
+
+#include "core/error.hpp"
+#include "sim/scene_builder.hpp"
+
+namespace tango::sim {
+namespace {
+
+// Agent at the origin facing -z: camera at (0, 0.4, 0).
+const Pose kOrigin{};
+
+// A big wall whose front face is the plane z = -distance, facing the camera.
+std::uint32_t addWallAhead(SceneBuilder& b, float distance) {
+  const auto id = b.addInstance("wall", SurfaceTexture{.kind = SurfaceTexture::Kind::kNoise, .seed = 3});
+  b.addBox(id, {-50, -50, -distance - 0.1f}, {50, 50, -distance});
+  return id;
+}
+
+bool sameImage(const cv::Mat& a, const cv::Mat& b) {
+  return a.size() == b.size() && a.type() == b.type() && cv::countNonZero(cv::Mat(a != b).reshape(1)) == 0;
+}
+
+TEST(Renderer, WallAtKnownDistanceHasExactPlanarDepth) {
+  SceneBuilder b;
+  const auto wall = addWallAhead(b, 2.0f);
+  const Scene scene = b.build();
+  const Renderer renderer(scene);
+  const Observation obs = renderer.render(kOrigin, CameraConfig{});
+  ASSERT_EQ(obs.depth.size(), cv::Size(320, 240));
+  for (int r = 0; r < obs.depth.rows; ++r)
+    for (int c = 0; c < obs.depth.cols; ++c) {
+      ASSERT_NEAR(obs.depth.at<float>(r, c), 2.0f, 1e-3f) << r << "," << c;
+      ASSERT_EQ(obs.instances.at<std::int32_t>(r, c), static_cast<std::int32_t>(wall));
+    }
+}
+
+TEST(Renderer, CentrePixelShowsTheBoxInFront) {
+  SceneBuilder b;
+  const auto wall = addWallAhead(b, 4.0f);
+  const auto box = b.addInstance("cabinet", SurfaceTexture{.kind = SurfaceTexture::Kind::kWood, .seed = 9});
+  // Box face at z = -1.5 around the optical axis (camera at y = 0.4).
+  b.addBox(box, {-0.3f, 0.1f, -2.0f}, {0.3f, 0.7f, -1.5f});
+  const Scene scene = b.build();
+  const Observation obs = Renderer(scene).render(kOrigin, CameraConfig{});
+  EXPECT_EQ(obs.instances.at<std::int32_t>(120, 160), static_cast<std::int32_t>(box));
+  EXPECT_NEAR(obs.depth.at<float>(120, 160), 1.5f, 1e-4f);
+  EXPECT_EQ(obs.instances.at<std::int32_t>(5, 5), static_cast<std::int32_t>(wall));
+  EXPECT_NEAR(obs.depth.at<float>(5, 5), 4.0f, 1e-3f);
+  // The box spans |x| <= 0.3 at 1.5 m: columns 159.5 +- 0.3 / 1.5 * fx (92.376) = +- 18.5.
+  EXPECT_EQ(obs.instances.at<std::int32_t>(120, 159 + 17), static_cast<std::int32_t>(box));
+  EXPECT_EQ(obs.instances.at<std::int32_t>(120, 160 + 19), static_cast<std::int32_t>(wall));
+}
+
+TEST(Renderer, VertexColouredTriangleShowsItsColour) {
+  SceneBuilder b;
+  const auto tri = b.addInstance("thing", SurfaceTexture{.kind = SurfaceTexture::Kind::kVertexColor});
+  const std::array<std::uint8_t, 3> red{200, 30, 10};
+  // Facing +z (towards the camera), 1 m ahead, around the optical axis.
+  b.addTriangle(tri, {-1, -0.6f, -1}, {1, -0.6f, -1}, {0, 1.4f, -1}, std::array{red, red, red});
+  const Scene scene = b.build();
+  RenderConfig flat;
+  flat.ambient = 1.0;  // unshaded: the pixel is the vertex colour
+  flat.diffuse = 0.0;
+  const Observation obs = Renderer(scene, flat).render(kOrigin, CameraConfig{});
+  const auto px = obs.rgb.at<cv::Vec3b>(120, 160);
+  EXPECT_EQ(px[0], 200);
+  EXPECT_EQ(px[1], 30);
+  EXPECT_EQ(px[2], 10);
+  EXPECT_EQ(obs.instances.at<std::int32_t>(120, 160), static_cast<std::int32_t>(tri));
+  EXPECT_EQ(obs.instances.at<std::int32_t>(2, 2), 0);  // nothing there
+  EXPECT_EQ(obs.depth.at<float>(2, 2), 0.0f);
+  EXPECT_EQ(obs.rgb.at<cv::Vec3b>(2, 2), cv::Vec3b(0, 0, 0));
+}
+
+TEST(Renderer, VertexColoursInterpolateAcrossTheTriangle) {
+  SceneBuilder b;
+  const auto tri = b.addInstance("thing", SurfaceTexture{.kind = SurfaceTexture::Kind::kVertexColor});
+  b.addTriangle(tri, {-1, -0.6f, -1}, {1, -0.6f, -1}, {0, 1.4f, -1},
+                std::array<std::array<std::uint8_t, 3>, 3>{{{255, 0, 0}, {0, 255, 0}, {0, 0, 255}}});
+  const Scene scene = b.build();
+  const Observation obs = Renderer(scene, RenderConfig{.ambient = 1.0, .diffuse = 0.0}).render(kOrigin, CameraConfig{});
+  // Near the top vertex (0, 1.4, -1): camera-relative y = 1.0 up, row 119.5 - 92.376 = 27.1.
+  const auto top = obs.rgb.at<cv::Vec3b>(30, 160);
+  EXPECT_GT(top[2], 230);
+  EXPECT_LT(top[0], 20);
+}
+
+TEST(Renderer, BeyondMaxDepthReadsZero) {
+  SceneBuilder b;
+  addWallAhead(b, 2.0f);
+  const Scene scene = b.build();
+  CameraConfig camera;
+  camera.max_depth_m = 1.5;
+  const Observation obs = Renderer(scene).render(kOrigin, camera);
+  EXPECT_EQ(cv::countNonZero(obs.depth), 0);
+  EXPECT_EQ(cv::countNonZero(obs.instances), 0);
+  EXPECT_GT(cv::countNonZero(obs.rgb.reshape(1)), 0);  // the wall is still seen
+}
+
+TEST(Renderer, ClipsTrianglesCrossingTheCameraPlane) {
+  // A floor reaching far behind the camera and a wall 5 cm to the right of it, running
+  // past the camera: both cross the camera plane (two big quads, four triangles).
+  SceneBuilder b;
+  const auto floor = b.addInstance("floor");
+  b.addHorizontalQuad(floor, -20, -20, 20, 20, 0.0f, true);
+  const auto side = b.addInstance("wall");
+  b.addQuad(side, {0.05f, 0, -20}, {0.05f, 0, 20}, {0.05f, 3, 20}, {0.05f, 3, -20});  // faces -x
+  const Scene scene = b.build();
+  const CameraConfig camera;
+  const Intrinsics k = Intrinsics::fromConfig(camera);
+  const Observation obs = Renderer(scene).render(kOrigin, camera);
+  // Left half, below the horizon: the floor at planar depth h fy / (v - cy).
+  for (int r : {150, 180, 239})
+    for (int c : {10, 80, 150}) {
+      const float expected = static_cast<float>(0.4 * k.fy / (r - k.cy));
+      EXPECT_EQ(obs.instances.at<std::int32_t>(r, c), static_cast<std::int32_t>(floor)) << r << "," << c;
+      EXPECT_NEAR(obs.depth.at<float>(r, c), expected, 1e-4f * expected) << r << "," << c;
+    }
+  // Right half: the wall at x = 0.05, planar depth 0.05 fx / (u - cx).
+  for (int r : {20, 120, 200})
+    for (int c : {200, 280, 319}) {
+      const float expected = static_cast<float>(0.05 * k.fx / (c - k.cx));
+      EXPECT_EQ(obs.instances.at<std::int32_t>(r, c), static_cast<std::int32_t>(side)) << r << "," << c;
+      EXPECT_NEAR(obs.depth.at<float>(r, c), expected, 1e-4f * expected) << r << "," << c;
+    }
+}
+
+TEST(Renderer, BackFacesAreCulledUnlessDisabled) {
+  SceneBuilder b;
+  const auto q = b.addInstance("picture");
+  b.addQuad(q, {-1, -1, -1}, {-1, 2, -1}, {1, 2, -1}, {1, -1, -1});  // faces -z: away from the camera
+  const Scene scene = b.build();
+  EXPECT_EQ(Renderer(scene).render(kOrigin, CameraConfig{}).instances.at<std::int32_t>(120, 160), 0);
+  RenderConfig two_sided;
+  two_sided.cull_back_faces = false;
+  EXPECT_EQ(Renderer(scene, two_sided).render(kOrigin, CameraConfig{}).instances.at<std::int32_t>(120, 160),
+            static_cast<std::int32_t>(q));
+}
+
+TEST(Renderer, ReferenceIntrinsicsStretchTheVerticalProjection) {
+  // Wall 2 m ahead whose top edge is 1 m above the camera: the edge is at row
+  // cy - fy / 2: 119.5 - 46.19 = 73.3 (square pixels), 120 - 34.64 = 85.4 (reference fy).
+  SceneBuilder b;
+  const auto wall = b.addInstance("wall");
+  b.addBox(wall, {-50, -1, -2.1f}, {50, 1.4f, -2.0f});
+  const Scene scene = b.build();
+  const Renderer renderer(scene);
+  auto firstWallRow = [&](bool reference) {
+    CameraConfig camera;
+    camera.reference_intrinsics = reference;
+    const Observation obs = renderer.render(kOrigin, camera);
+    for (int r = 0; r < obs.instances.rows; ++r)
+      if (obs.instances.at<std::int32_t>(r, 160) == static_cast<std::int32_t>(wall)) return r;
+    return -1;
+  };
+  EXPECT_EQ(firstWallRow(false), 74);
+  EXPECT_EQ(firstWallRow(true), 86);
+}
+
+TEST(Renderer, YawTurnsTheView) {
+  // A box to the left (-x) is in the centre after turning left by 90 degrees.
+  SceneBuilder b;
+  const auto box = b.addInstance("cabinet");
+  b.addBox(box, {-3.0f, 0.0f, -0.5f}, {-2.0f, 1.0f, 0.5f});
+  const Scene scene = b.build();
+  Pose left;
+  left.yaw_rad = std::numbers::pi / 2;
+  const Renderer renderer(scene);
+  EXPECT_EQ(renderer.render(left, CameraConfig{}).instances.at<std::int32_t>(120, 160), static_cast<std::int32_t>(box));
+  EXPECT_EQ(renderer.render(kOrigin, CameraConfig{}).instances.at<std::int32_t>(120, 160), 0);
+}
+
+TEST(Renderer, RendersAreDeterministicAndThreadSafe) {
+  SceneBuilder b;
+  addWallAhead(b, 3.0f);
+  const auto box = b.addInstance("table", SurfaceTexture{.kind = SurfaceTexture::Kind::kChecker});
+  b.addBox(box, {-0.5f, 0.0f, -2.0f}, {0.4f, 0.8f, -1.0f});
+  const Scene scene = b.build();
+  const Renderer renderer(scene);
+  const Pose pose{Vec3d(0.1, 0, 0.2), 0.3};
+  const Observation ref = renderer.render(pose, CameraConfig{});
+  Observation other[2];
+  std::thread t0([&] { for (int i = 0; i < 20; ++i) other[0] = renderer.render(pose, CameraConfig{}); });
+  std::thread t1([&] { for (int i = 0; i < 20; ++i) other[1] = renderer.render(pose, CameraConfig{}); });
+  t0.join();
+  t1.join();
+  for (const auto& o : other) {
+    EXPECT_TRUE(sameImage(o.rgb, ref.rgb));
+    EXPECT_TRUE(sameImage(o.depth, ref.depth));
+    EXPECT_TRUE(sameImage(o.instances, ref.instances));
+  }
+}
+
+TEST(Renderer, ReusesOutputBuffers) {
+  SceneBuilder b;
+  addWallAhead(b, 2.0f);
+  const Scene scene = b.build();
+  const Renderer renderer(scene);
+  Observation out;
+  renderer.render(kOrigin, CameraConfig{}, out);
+  const auto* data = out.depth.data;
+  renderer.render(kOrigin, CameraConfig{}, out);
+  EXPECT_EQ(out.depth.data, data);
+}
+
+TEST(Renderer, TopDownShowsHeightsAndCutsAboveMaxHeight) {
+  SceneBuilder b;
+  const auto floor = b.addInstance("floor");
+  b.addHorizontalQuad(floor, 0, 0, 4, 4, 0.0f, true);
+  const auto table = b.addInstance("table");
+  b.addBox(table, {1, 0, 1}, {2, 0.75f, 2});
+  const auto shelf = b.addInstance("shelf");  // reaches above the cut
+  b.addBox(shelf, {3, 0, 3}, {3.5f, 2.6f, 3.5f});
+  const Scene scene = b.build();
+  const Observation top = Renderer(scene).renderTopDown(0, 0, 4, 4, 0.05, 2.0);
+  ASSERT_EQ(top.rgb.size(), cv::Size(80, 80));
+  EXPECT_EQ(top.instances.at<std::int32_t>(30, 30), static_cast<std::int32_t>(table));  // (1.525, 1.525)
+  EXPECT_NEAR(top.depth.at<float>(30, 30), 0.75f, 1e-5f);
+  EXPECT_EQ(top.instances.at<std::int32_t>(10, 70), static_cast<std::int32_t>(floor));  // row = z, col = x
+  EXPECT_EQ(top.instances.at<std::int32_t>(65, 65), static_cast<std::int32_t>(floor));  // shelf top is cut
+}
+
+TEST(Renderer, RejectsBadInput) {
+  SceneBuilder b;
+  addWallAhead(b, 2.0f);
+  const Scene scene = b.build();
+  const Renderer renderer(scene);
+  for (auto edit : {+[](CameraConfig& c) { c.hfov_deg = 0; }, +[](CameraConfig& c) { c.width = 0; },
+                    +[](CameraConfig& c) { c.height_m = NAN; }, +[](CameraConfig& c) { c.max_depth_m = -1; }}) {
+    CameraConfig camera;
+    edit(camera);
+    EXPECT_THROW(renderer.render(kOrigin, camera), Error);
+  }
+  EXPECT_THROW(renderer.render(Pose{Vec3d(NAN, 0, 0), 0}, CameraConfig{}), Error);
+  EXPECT_THROW(renderer.renderTopDown(0, 0, 0, 1, 0.1, 2), Error);      // empty box
+  EXPECT_THROW(renderer.renderTopDown(0, 0, 1, 1, 0.0, 2), Error);      // zero resolution
+  EXPECT_THROW(renderer.renderTopDown(0, 0, 1000, 1, 0.01, 2), Error);  // 100000 columns
+  EXPECT_THROW(Renderer(scene, RenderConfig{.ambient = 1.5}), Error);
+  EXPECT_THROW(Renderer(Scene{}), Error);  // empty scene
+}
+
+}  // namespace
+}  // namespace tango::sim
