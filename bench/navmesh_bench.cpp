@@ -26,13 +26,13 @@ tango::sim::Scene houseScene() {
   t::addBox(s, {0, 0, 10 - w}, {12, h, 10}, 2);
   t::addBox(s, {0, 0, 0}, {w, h, 10}, 2);
   t::addBox(s, {12 - w, 0, 0}, {12, h, 10}, 2);
-  t::addBox(s, {5, 0, 0}, {5 + w, h, 4}, 2);      // room wall, door at z in [4, 5]
+  t::addBox(s, {5, 0, 0}, {5 + w, h, 4}, 2);  // room wall, door at z in [4, 5]
   t::addBox(s, {5, 0, 5}, {5 + w, h, 10}, 2);
-  t::addBox(s, {5, 0, 6}, {8, h, 6 + w}, 2);       // door at x in [8, 9]
+  t::addBox(s, {5, 0, 6}, {8, h, 6 + w}, 2);  // door at x in [8, 9]
   t::addBox(s, {9, 0, 6}, {12, h, 6 + w}, 2);
-  t::addBox(s, {1, 0, 1}, {2.2f, 0.75f, 1.8f}, 2);   // table
-  t::addBox(s, {2, 0, 7}, {4, 0.5f, 9}, 2);          // bed
-  t::addBox(s, {7, 0, 2}, {9, 0.9f, 3}, 2);          // sofa
+  t::addBox(s, {1, 0, 1}, {2.2f, 0.75f, 1.8f}, 2);      // table
+  t::addBox(s, {2, 0, 7}, {4, 0.5f, 9}, 2);             // bed
+  t::addBox(s, {7, 0, 2}, {9, 0.9f, 3}, 2);             // sofa
   t::addBox(s, {10.5f, 0, 8}, {11.5f, 1.2f, 9.5f}, 2);  // cabinet
   t::addInstances(s);
   return s;

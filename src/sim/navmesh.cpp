@@ -15,8 +15,8 @@ namespace tango::sim {
 namespace detail {
 
 namespace {
-constexpr int kMaxNodes = 4096;     // A* node pool per query object (habitat: 2048)
-constexpr int kMaxPolys = 2048;     // corridor length
+constexpr int kMaxNodes = 4096;  // A* node pool per query object (habitat: 2048)
+constexpr int kMaxPolys = 2048;  // corridor length
 }  // namespace
 
 QueryPool::Lease QueryPool::acquire() const {
@@ -85,7 +85,8 @@ int straightPath(const detail::NavMeshState& impl, QueryWorkspace& ws, const Pro
   return ncorners;
 }
 
-bool isNavigableWith(const detail::NavMeshState& impl, const QueryWorkspace& ws, const Vec3d& p, double max_vertical_m) {
+bool isNavigableWith(const detail::NavMeshState& impl, const QueryWorkspace& ws, const Vec3d& p,
+                     double max_vertical_m) {
   const auto proj = project(ws, impl.filter, toFloat(p));
   if (!proj) return false;
   const Vec3d q = proj->point.cast<double>();
@@ -170,9 +171,7 @@ std::vector<Vec3d> NavMesh::shortestPath(const Vec3d& a, const Vec3d& b) const {
   return points;
 }
 
-Vec3d NavMesh::randomPoint(std::uint64_t seed) const {
-  return samplePoint(*impl_, 0, impl_->triangles.size(), seed);
-}
+Vec3d NavMesh::randomPoint(std::uint64_t seed) const { return samplePoint(*impl_, 0, impl_->triangles.size(), seed); }
 
 Vec3d NavMesh::randomPoint(std::uint64_t seed, int island) const {
   require(island >= 0 && island < impl_->island_count, "navmesh randomPoint: island = {}: expected in [0, {})", island,

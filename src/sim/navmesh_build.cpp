@@ -16,29 +16,25 @@ namespace tango::sim {
 void NavMeshConfig::validate() const {
   auto finite_in = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
   require(finite_in(agent_radius_m, 0.0, 10.0), "navmesh.agent_radius_m = {}: expected in [0, 10]", agent_radius_m);
-  require(finite_in(agent_height_m, 1e-3, 100.0) , "navmesh.agent_height_m = {}: expected in (0, 100]",
-          agent_height_m);
+  require(finite_in(agent_height_m, 1e-3, 100.0), "navmesh.agent_height_m = {}: expected in (0, 100]", agent_height_m);
   require(finite_in(agent_max_climb_m, 0.0, 100.0), "navmesh.agent_max_climb_m = {}: expected in [0, 100]",
           agent_max_climb_m);
   require(finite_in(agent_max_slope_deg, 0.0, 89.9), "navmesh.agent_max_slope_deg = {}: expected in [0, 90)",
           agent_max_slope_deg);
   require(finite_in(cell_size_m, 1e-3, 10.0), "navmesh.cell_size_m = {}: expected in [0.001, 10]", cell_size_m);
-  require(finite_in(cell_height_m, 1e-3, 10.0), "navmesh.cell_height_m = {}: expected in [0.001, 10]",
-          cell_height_m);
+  require(finite_in(cell_height_m, 1e-3, 10.0), "navmesh.cell_height_m = {}: expected in [0.001, 10]", cell_height_m);
   require(finite_in(region_min_size, 0.0, 1e4), "navmesh.region_min_size = {}: expected in [0, 10000]",
           region_min_size);
   require(finite_in(region_merge_size, 0.0, 1e4), "navmesh.region_merge_size = {}: expected in [0, 10000]",
           region_merge_size);
-  require(finite_in(edge_max_len_m, 0.0, 1e4), "navmesh.edge_max_len_m = {}: expected in [0, 10000]",
-          edge_max_len_m);
-  require(finite_in(edge_max_error, 0.1, 100.0), "navmesh.edge_max_error = {}: expected in [0.1, 100]",
-          edge_max_error);
+  require(finite_in(edge_max_len_m, 0.0, 1e4), "navmesh.edge_max_len_m = {}: expected in [0, 10000]", edge_max_len_m);
+  require(finite_in(edge_max_error, 0.1, 100.0), "navmesh.edge_max_error = {}: expected in [0.1, 100]", edge_max_error);
   require(verts_per_poly >= 3 && verts_per_poly <= DT_VERTS_PER_POLYGON,
           "navmesh.verts_per_poly = {}: expected in [3, {}]", verts_per_poly, DT_VERTS_PER_POLYGON);
   require(finite_in(detail_sample_dist, 0.0, 1e4), "navmesh.detail_sample_dist = {}: expected in [0, 10000]",
           detail_sample_dist);
-  require(finite_in(detail_sample_max_error, 0.0, 1e4),
-          "navmesh.detail_sample_max_error = {}: expected in [0, 10000]", detail_sample_max_error);
+  require(finite_in(detail_sample_max_error, 0.0, 1e4), "navmesh.detail_sample_max_error = {}: expected in [0, 10000]",
+          detail_sample_max_error);
 }
 
 namespace detail {
@@ -73,7 +69,7 @@ rcConfig recastConfig(const NavMeshConfig& c) {
   cfg.walkableRadius = static_cast<int>(std::ceil(f(c.agent_radius_m) / cfg.cs));
   cfg.maxEdgeLen = static_cast<int>(f(c.edge_max_len_m) / cfg.cs);
   cfg.maxSimplificationError = f(c.edge_max_error);
-  cfg.minRegionArea = static_cast<int>(rcSqr(f(c.region_min_size)));    // size² cells
+  cfg.minRegionArea = static_cast<int>(rcSqr(f(c.region_min_size)));  // size² cells
   cfg.mergeRegionArea = static_cast<int>(rcSqr(f(c.region_merge_size)));
   cfg.maxVertsPerPoly = c.verts_per_poly;
   cfg.detailSampleDist = c.detail_sample_dist < 0.9 ? 0.0f : cfg.cs * f(c.detail_sample_dist);
@@ -142,8 +138,8 @@ DtNavMeshPtr buildDetourNavMesh(const Scene& scene, const NavMeshConfig& config)
           "navmesh.agent_radius_m = {})",
           name, config.agent_radius_m);
   ws.dmesh = rcAllocPolyMeshDetail();
-  check(ws.dmesh && rcBuildPolyMeshDetail(&ctx, *ws.pmesh, *ws.chf, cfg.detailSampleDist, cfg.detailSampleMaxError,
-                                          *ws.dmesh),
+  check(ws.dmesh &&
+            rcBuildPolyMeshDetail(&ctx, *ws.pmesh, *ws.chf, cfg.detailSampleDist, cfg.detailSampleMaxError, *ws.dmesh),
         "detail mesh");
 
   for (int i = 0; i < ws.pmesh->npolys; ++i)

@@ -34,8 +34,8 @@ DtNavMeshPtr buildDetourNavMesh(const Scene& scene, const NavMeshConfig& config)
 // member node pools, so one instance must never serve two threads at once.
 struct QueryWorkspace {
   DtQueryPtr query;
-  std::vector<dtPolyRef> polys;   // findPath / moveAlongSurface corridor
-  std::vector<float> straight;    // findStraightPath corners, xyz
+  std::vector<dtPolyRef> polys;  // findPath / moveAlongSurface corridor
+  std::vector<float> straight;   // findStraightPath corners, xyz
 };
 
 // Hands out workspaces, one per concurrent caller; grows to the peak thread count.

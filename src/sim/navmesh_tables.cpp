@@ -101,8 +101,7 @@ NavMesh NavMesh::build(const Scene& scene, const NavMeshConfig& config) {
   // Triangles grouped by island so that one island's sampling range is contiguous.
   std::vector<int> order(npolys);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return impl.poly_island[a] < impl.poly_island[b]; });
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return impl.poly_island[a] < impl.poly_island[b]; });
   impl.island_area.assign(impl.island_count, 0.0);
   impl.island_begin.assign(impl.island_count + 1, 0);
   double total = 0.0;

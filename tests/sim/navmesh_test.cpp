@@ -2,10 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include <opencv2/core.hpp>
-
 #include <cmath>
 #include <limits>
+#include <opencv2/core.hpp>
 #include <thread>
 
 #include "core/error.hpp"
@@ -66,6 +65,11 @@ TEST(NavMesh, BuildRejectsBadConfigAndEmptyScenes) {
   EXPECT_THROW(NavMesh::build(ceiling_only), Error);
 
   EXPECT_THROW(NavMesh::build(Scene{}), Error);  // no triangles
+
+  Scene huge;  // 2 km square at 5 cm cells: 1.6e9 cells, over the 1e8 limit
+  test::addFloor(huge, -1000, -1000, 1000, 1000, 0, 1);
+  test::addInstances(huge);
+  EXPECT_THROW(NavMesh::build(huge), Error);
 }
 
 TEST(NavMesh, GeodesicAroundWallMatchesAnalyticLength) {
@@ -135,9 +139,9 @@ TEST(NavMesh, SnapAndIsNavigable) {
   const auto off_wall = nav.snap(Vec3d(0.0, 0.0, 0.02));
   ASSERT_TRUE(off_wall.has_value());
   EXPECT_NEAR(std::abs(off_wall->z()), 0.2, 0.06);
-  EXPECT_FALSE(nav.isNavigable(Vec3d(0.0, 0.0, 0.0)));    // in the wall
-  EXPECT_FALSE(nav.isNavigable(Vec3d(0.0, 0.0, 4.97)));   // within the radius of the floor edge
-  EXPECT_FALSE(nav.isNavigable(Vec3d(1.0, 1.5, 1.0)));    // too far above the floor
+  EXPECT_FALSE(nav.isNavigable(Vec3d(0.0, 0.0, 0.0)));   // in the wall
+  EXPECT_FALSE(nav.isNavigable(Vec3d(0.0, 0.0, 4.97)));  // within the radius of the floor edge
+  EXPECT_FALSE(nav.isNavigable(Vec3d(1.0, 1.5, 1.0)));   // too far above the floor
   EXPECT_FALSE(nav.snap(Vec3d(20.0, 0.0, 20.0)).has_value());
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(nav.snap(Vec3d(nan, 0.0, 0.0)), Error);
@@ -162,6 +166,10 @@ TEST(NavMesh, RandomPointIsDeterministicAndNavigable) {
     EXPECT_EQ(nav.island(nav.randomPoint(seed, 0)), 0);
   }
   EXPECT_THROW(nav.randomPoint(0, 2), Error);
+  EXPECT_THROW(nav.randomPoint(0, -1), Error);
+  // A second build of the same scene samples the same points.
+  const NavMesh again = NavMesh::build(test::twoFloorScene());
+  for (std::uint64_t seed = 0; seed < 50; ++seed) EXPECT_EQ(again.randomPoint(seed), nav.randomPoint(seed));
 }
 
 TEST(NavMesh, TryStepSlidesAlongWallAndFlagsCollision) {
