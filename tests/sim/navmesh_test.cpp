@@ -125,6 +125,31 @@ TEST(NavMesh, IslandCountsAndAreas) {
   EXPECT_EQ(wall.island(Vec3d(-2, 0, -2)), wall.island(Vec3d(-2, 0, 2)));
 }
 
+// A 3×3 m platform on the 10×10 m floor: a 0.1 m step is within agent_max_climb_m
+// (0.2 m = one cell height) and joins the floor; a 0.5 m one is a separate island.
+TEST(NavMesh, ClimbsLowStepsOnly) {
+  auto platform_scene = [](float height) {
+    Scene scene;
+    test::addFloor(scene, -5, -5, 5, 5, 0, 1);
+    test::addBox(scene, {-1.5f, 0.0f, -1.5f}, {1.5f, height, 1.5f}, 2);
+    test::addInstances(scene);
+    return scene;
+  };
+  const Vec3d outside(-4.0, 0.0, 0.0), on_top(0.0, 0.5, 0.0);
+  const NavMesh low = NavMesh::build(platform_scene(0.1f));
+  EXPECT_EQ(low.islandCount(), 1);
+  EXPECT_TRUE(std::isfinite(low.geodesicDistance(outside, on_top)));
+  const NavMesh high = NavMesh::build(platform_scene(0.5f));
+  EXPECT_EQ(high.islandCount(), 2);
+  EXPECT_TRUE(std::isinf(high.geodesicDistance(outside, on_top)));
+  EXPECT_GT(high.snap(on_top)->y(), 0.4);
+  // Walking at the platform from the floor stops at its foot.
+  const Vec3d foot = *high.snap(Vec3d(-2.5, 0.0, 0.0));
+  const StepResult r = high.tryStep(foot, foot + Vec3d(2.0, 0.0, 0.0));
+  EXPECT_TRUE(r.collided);
+  EXPECT_LT(r.position.x(), -1.5);
+}
+
 TEST(NavMesh, SnapAndIsNavigable) {
   const NavMesh& nav = wallNavMesh();
   const auto on_floor = nav.snap(Vec3d(1.0, 0.5, 1.0));
