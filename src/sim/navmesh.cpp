@@ -56,7 +56,9 @@ Vec3f toFloat(const Vec3d& p) { return p.cast<float>(); }
 Vec3d toDouble(const float* p) { return {p[0], p[1], p[2]}; }
 
 void requireFinite(const Vec3d& p, const char* what) {
-  require(p.allFinite(), "navmesh {}: point ({}, {}, {}) is not finite", what, p.x(), p.y(), p.z());
+  // Detour works in float: keep coordinates well inside its range.
+  require(p.allFinite() && p.cwiseAbs().maxCoeff() < 1e7,
+          "navmesh {}: point ({}, {}, {}): expected finite, |x| < 1e7 m", what, p.x(), p.y(), p.z());
 }
 
 // habitat's projectToPoly: nearest polygon in a box of half extents 2 m (xz), 4 m (y).

@@ -172,6 +172,9 @@ TEST(NavMesh, SnapAndIsNavigable) {
   EXPECT_THROW(nav.snap(Vec3d(nan, 0.0, 0.0)), Error);
   EXPECT_THROW(nav.isNavigable(Vec3d(0.0, 0.0, 0.0), -1.0), Error);
   EXPECT_THROW(nav.geodesicDistance(Vec3d(nan, 0, 0), Vec3d::Zero()), Error);
+  EXPECT_THROW(nav.tryStep(Vec3d::Zero(), Vec3d(1e300, 0, 0)), Error);
+  EXPECT_THROW(nav.island(Vec3d(0, nan, 0)), Error);
+  EXPECT_THROW(nav.shortestPath(Vec3d::Zero(), Vec3d(0, 0, nan)), Error);
 }
 
 TEST(NavMesh, RandomPointIsDeterministicAndNavigable) {
