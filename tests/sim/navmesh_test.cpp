@@ -2,10 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include <opencv2/core.hpp>
-
 #include <cmath>
 #include <limits>
+#include <opencv2/core.hpp>
 #include <thread>
 
 #include "core/error.hpp"
@@ -66,6 +65,11 @@ TEST(NavMesh, BuildRejectsBadConfigAndEmptyScenes) {
   EXPECT_THROW(NavMesh::build(ceiling_only), Error);
 
   EXPECT_THROW(NavMesh::build(Scene{}), Error);  // no triangles
+
+  Scene huge;  // 2 km square at 5 cm cells: 1.6e9 cells, over the 1e8 limit
+  test::addFloor(huge, -1000, -1000, 1000, 1000, 0, 1);
+  test::addInstances(huge);
+  EXPECT_THROW(NavMesh::build(huge), Error);
 }
 
 TEST(NavMesh, GeodesicAroundWallMatchesAnalyticLength) {
@@ -121,6 +125,31 @@ TEST(NavMesh, IslandCountsAndAreas) {
   EXPECT_EQ(wall.island(Vec3d(-2, 0, -2)), wall.island(Vec3d(-2, 0, 2)));
 }
 
+// A 3×3 m platform on the 10×10 m floor: a 0.1 m step is within agent_max_climb_m
+// (0.2 m = one cell height) and joins the floor; a 0.5 m one is a separate island.
+TEST(NavMesh, ClimbsLowStepsOnly) {
+  auto platform_scene = [](float height) {
+    Scene scene;
+    test::addFloor(scene, -5, -5, 5, 5, 0, 1);
+    test::addBox(scene, {-1.5f, 0.0f, -1.5f}, {1.5f, height, 1.5f}, 2);
+    test::addInstances(scene);
+    return scene;
+  };
+  const Vec3d outside(-4.0, 0.0, 0.0), on_top(0.0, 0.5, 0.0);
+  const NavMesh low = NavMesh::build(platform_scene(0.1f));
+  EXPECT_EQ(low.islandCount(), 1);
+  EXPECT_TRUE(std::isfinite(low.geodesicDistance(outside, on_top)));
+  const NavMesh high = NavMesh::build(platform_scene(0.5f));
+  EXPECT_EQ(high.islandCount(), 2);
+  EXPECT_TRUE(std::isinf(high.geodesicDistance(outside, on_top)));
+  EXPECT_GT(high.snap(on_top)->y(), 0.4);
+  // Walking at the platform from the floor stops at its foot.
+  const Vec3d foot = *high.snap(Vec3d(-2.5, 0.0, 0.0));
+  const StepResult r = high.tryStep(foot, foot + Vec3d(2.0, 0.0, 0.0));
+  EXPECT_TRUE(r.collided);
+  EXPECT_LT(r.position.x(), -1.5);
+}
+
 TEST(NavMesh, SnapAndIsNavigable) {
   const NavMesh& nav = wallNavMesh();
   const auto on_floor = nav.snap(Vec3d(1.0, 0.5, 1.0));
@@ -135,14 +164,17 @@ TEST(NavMesh, SnapAndIsNavigable) {
   const auto off_wall = nav.snap(Vec3d(0.0, 0.0, 0.02));
   ASSERT_TRUE(off_wall.has_value());
   EXPECT_NEAR(std::abs(off_wall->z()), 0.2, 0.06);
-  EXPECT_FALSE(nav.isNavigable(Vec3d(0.0, 0.0, 0.0)));    // in the wall
-  EXPECT_FALSE(nav.isNavigable(Vec3d(0.0, 0.0, 4.97)));   // within the radius of the floor edge
-  EXPECT_FALSE(nav.isNavigable(Vec3d(1.0, 1.5, 1.0)));    // too far above the floor
+  EXPECT_FALSE(nav.isNavigable(Vec3d(0.0, 0.0, 0.0)));   // in the wall
+  EXPECT_FALSE(nav.isNavigable(Vec3d(0.0, 0.0, 4.97)));  // within the radius of the floor edge
+  EXPECT_FALSE(nav.isNavigable(Vec3d(1.0, 1.5, 1.0)));   // too far above the floor
   EXPECT_FALSE(nav.snap(Vec3d(20.0, 0.0, 20.0)).has_value());
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(nav.snap(Vec3d(nan, 0.0, 0.0)), Error);
   EXPECT_THROW(nav.isNavigable(Vec3d(0.0, 0.0, 0.0), -1.0), Error);
   EXPECT_THROW(nav.geodesicDistance(Vec3d(nan, 0, 0), Vec3d::Zero()), Error);
+  EXPECT_THROW(nav.tryStep(Vec3d::Zero(), Vec3d(1e300, 0, 0)), Error);
+  EXPECT_THROW(nav.island(Vec3d(0, nan, 0)), Error);
+  EXPECT_THROW(nav.shortestPath(Vec3d::Zero(), Vec3d(0, 0, nan)), Error);
 }
 
 TEST(NavMesh, RandomPointIsDeterministicAndNavigable) {
@@ -162,6 +194,10 @@ TEST(NavMesh, RandomPointIsDeterministicAndNavigable) {
     EXPECT_EQ(nav.island(nav.randomPoint(seed, 0)), 0);
   }
   EXPECT_THROW(nav.randomPoint(0, 2), Error);
+  EXPECT_THROW(nav.randomPoint(0, -1), Error);
+  // A second build of the same scene samples the same points.
+  const NavMesh again = NavMesh::build(test::twoFloorScene());
+  for (std::uint64_t seed = 0; seed < 50; ++seed) EXPECT_EQ(again.randomPoint(seed), nav.randomPoint(seed));
 }
 
 TEST(NavMesh, TryStepSlidesAlongWallAndFlagsCollision) {
