@@ -88,6 +88,13 @@ DtNavMeshPtr buildDetourNavMesh(const Scene& scene, const NavMeshConfig& config)
     cfg.bmin[k] = box.min()[k];
     cfg.bmax[k] = box.max()[k];
   }
+  // Recast reports a walkable surface at the top of its voxel, so a floor lying exactly on
+  // a voxel boundary comes out one cell height (0.2 m) high and every camera placed on the
+  // navmesh would sit that much too high. Shifting the grid origin so that the lowest
+  // surface lies kFloorLift below a voxel top keeps it (and thin rugs on it) within
+  // kFloorLift of the true height.
+  constexpr float kFloorLift = 0.02f;
+  cfg.bmin[1] = box.min().y() - cfg.ch + std::min(kFloorLift, 0.5f * cfg.ch);
   rcCalcGridSize(cfg.bmin, cfg.bmax, cfg.cs, &cfg.width, &cfg.height);
   constexpr double kMaxCells = 1e8;  // the span grid alone costs 8 bytes a cell
   require(static_cast<double>(cfg.width) * cfg.height <= kMaxCells,

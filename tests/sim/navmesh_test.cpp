@@ -156,9 +156,10 @@ TEST(NavMesh, SnapAndIsNavigable) {
   ASSERT_TRUE(on_floor.has_value());
   EXPECT_NEAR(on_floor->x(), 1.0, 1e-4);
   EXPECT_NEAR(on_floor->z(), 1.0, 1e-4);
-  // Recast puts the surface on top of the floor voxel, at most one cell height above it.
+  // The grid origin is shifted so the floor's voxel top lies 2 cm above it (navmesh_build.cpp),
+  // not a whole cell height (0.2 m) as with Recast's origin at the scene's lowest point.
   EXPECT_GE(on_floor->y(), -1e-4);
-  EXPECT_LE(on_floor->y(), nav.config().cell_height_m + 1e-4);
+  EXPECT_LE(on_floor->y(), 0.02 + 1e-4);
   EXPECT_TRUE(nav.isNavigable(*on_floor));
   // Inside the wall: snaps to the boundary, 0.1 m (agent radius) beyond the wall face.
   const auto off_wall = nav.snap(Vec3d(0.0, 0.0, 0.02));
