@@ -62,8 +62,9 @@ TopDownFrame TopDownFrame::around(const Eigen::AlignedBox3f& box, double margin_
   f.metres_per_pixel = metres_per_pixel;
   f.x_min = box.min().x() - margin_m;
   f.z_min = box.min().z() - margin_m;
-  const double w = std::ceil((box.max().x() + margin_m - f.x_min) / metres_per_pixel);
-  const double h = std::ceil((box.max().z() + margin_m - f.z_min) / metres_per_pixel);
+  // 1e-3 pixel: float box corners must not add a column of rounding noise.
+  const double w = std::ceil((box.max().x() + margin_m - f.x_min) / metres_per_pixel - 1e-3);
+  const double h = std::ceil((box.max().z() + margin_m - f.z_min) / metres_per_pixel - 1e-3);
   require(w >= 1 && h >= 1 && w <= 8192 && h <= 8192,
           "top-down view: {}x{} pixels at {} m/pixel: expected at most 8192 a side (use a coarser scale)", w, h,
           metres_per_pixel);
