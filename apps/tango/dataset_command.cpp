@@ -33,6 +33,7 @@ void runMake(const MakeOptions& o) {
   if (o.episodes_per_house) config.episodes_per_house = *o.episodes_per_house;
   if (o.seed) config.seed = *o.seed;
   config.validate();
+  sim::checkDatasetOutput(o.out);
   require(o.threads >= 0, "--threads = {}: expected >= 0 (0 = all cores)", o.threads);
   std::optional<tbb::global_control> limit;
   if (o.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, o.threads);

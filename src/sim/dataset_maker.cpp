@@ -54,14 +54,17 @@ std::vector<std::string> makeHouseEpisodes(const fs::path& dir, std::uint64_t ho
   return names;
 }
 
+void checkDatasetOutput(const fs::path& out) {
+  if (!fs::exists(out)) return;
+  require(fs::is_directory(out), "dataset output '{}' is a file: expected a new or empty folder", out.string());
+  require(fs::is_empty(out) || fs::is_regular_file(out / "dataset.json"),
+          "dataset output '{}' is a non-empty folder without dataset.json: expected a new, empty or dataset folder",
+          out.string());
+}
+
 DatasetIndex makeDataset(const fs::path& out, const DatasetConfig& config, const DatasetProgress& progress) {
   config.validate();
-  if (fs::exists(out)) {
-    require(fs::is_directory(out), "dataset output '{}' is a file: expected a new or empty folder", out.string());
-    require(fs::is_empty(out) || fs::is_regular_file(out / "dataset.json"),
-            "dataset output '{}' is a non-empty folder without dataset.json: expected a new, empty or dataset folder",
-            out.string());
-  }
+  checkDatasetOutput(out);
   AtomicDir tmp(out);
   DatasetIndex index;
   index.seed = config.seed;

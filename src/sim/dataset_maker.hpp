@@ -52,6 +52,9 @@ using DatasetProgress = std::function<void()>;
 DatasetIndex makeDataset(const std::filesystem::path& out, const DatasetConfig& config,
                          const DatasetProgress& progress = {});
 
+// tango::Error unless `out` can take a dataset: absent, an empty folder, or a folder with dataset.json.
+void checkDatasetOutput(const std::filesystem::path& out);
+
 // All episodes of one house candidate, saved under `dir` (one folder each); returns their
 // folder names. tango::Error if the house is unusable (nothing is left under `dir` then).
 std::vector<std::string> makeHouseEpisodes(const std::filesystem::path& dir, std::uint64_t house_seed,
