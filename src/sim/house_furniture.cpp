@@ -107,22 +107,22 @@ std::vector<RoomItem> itemsFor(RoomType type) {
   switch (type) {
     case RoomType::kLiving:
       return {{Item::kSofa, 1.0, 1}, {Item::kTvStand, 0.9, 1}, {Item::kCoffeeTable, 0.85, 1}, {Item::kArmchair, 0.6, 2},
-              {Item::kPlant, 0.8, 2}, {Item::kLamp, 0.6, 1}, {Item::kShelf, 0.6, 1}, {Item::kCabinet, 0.4, 1}};
+              {Item::kPlant, 0.8, 3}, {Item::kLamp, 0.6, 1}, {Item::kShelf, 0.6, 2}, {Item::kCabinet, 0.5, 2}};
     case RoomType::kBedroom:
       return {{Item::kBed, 1.0, 1}, {Item::kWardrobe, 0.8, 1}, {Item::kDesk, 0.35, 1}, {Item::kPlant, 0.5, 1},
-              {Item::kLamp, 0.4, 1}, {Item::kChair, 0.35, 1}, {Item::kShelf, 0.3, 1}};
+              {Item::kLamp, 0.4, 1}, {Item::kChair, 0.5, 1}, {Item::kShelf, 0.4, 1}, {Item::kCabinet, 0.5, 1}};
     case RoomType::kKitchen:
       return {{Item::kCounter, 1.0, 2}, {Item::kFridge, 0.9, 1}, {Item::kSink, 0.8, 1}, {Item::kDiningTable, 0.7, 1},
-              {Item::kPlant, 0.4, 1}, {Item::kCabinet, 0.5, 1}};
+              {Item::kPlant, 0.5, 2}, {Item::kCabinet, 0.6, 2}};
     case RoomType::kBathroom:
       return {{Item::kToilet, 1.0, 1}, {Item::kSink, 1.0, 1}, {Item::kBathtub, 0.6, 1}, {Item::kCabinet, 0.5, 1},
               {Item::kPlant, 0.3, 1}};
     case RoomType::kOffice:
       return {{Item::kDesk, 1.0, 1}, {Item::kShelf, 0.9, 2}, {Item::kChair, 0.6, 1}, {Item::kPlant, 0.7, 1},
-              {Item::kLamp, 0.5, 1}, {Item::kCabinet, 0.5, 1}, {Item::kSofa, 0.3, 1}};
+              {Item::kLamp, 0.5, 1}, {Item::kCabinet, 0.6, 2}, {Item::kSofa, 0.3, 1}};
     case RoomType::kDining:
       return {{Item::kDiningTable, 1.0, 1}, {Item::kCabinet, 0.7, 1}, {Item::kPlant, 0.8, 2}, {Item::kShelf, 0.5, 1},
-              {Item::kLamp, 0.4, 1}};
+              {Item::kLamp, 0.4, 1}, {Item::kArmchair, 0.4, 1}};
   }
   return {};
 }

@@ -125,7 +125,7 @@ void addWallDecor(SceneBuilder& b, house::Rng& rng, const FloorPlan& plan, const
     const double line = side == house::kNorth ? room.z0 : side == house::kSouth ? room.z1 : side == house::kWest ? room.x0 : room.x1;
     const bool exterior = horizontal ? (line == fp.z0 || line == fp.z1) : (line == fp.x0 || line == fp.x1);
     const double lo = horizontal ? inner.x0 : inner.z0, len = horizontal ? inner.width() : inner.depth();
-    const int wanted = exterior ? rng.uniformInt(0, 2) : (rng.chance(0.5) ? 1 : 0);
+    const int wanted = exterior ? rng.uniformInt(0, 2) : rng.uniformInt(0, 2);
     std::vector<Rect> decor;
     for (int k = 0; k < wanted; ++k) {
       const double w = exterior ? rng.uniform(0.8, 1.5) : rng.uniform(0.4, 1.0);

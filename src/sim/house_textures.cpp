@@ -38,8 +38,8 @@ struct Palette {
 const Palette& paletteFor(const std::string& category) {
   static const Palette kWood{{Kind::kWood, Kind::kWood, Kind::kNoise}, 0.05, 0.11, 0.4, 0.7, 0.45, 0.8, 0.6, 0.0, 0.15, 0.4};
   static const Palette kFloor{{Kind::kWood, Kind::kChecker, Kind::kNoise}, 0.04, 0.14, 0.2, 0.6, 0.45, 0.8, 0.6, 0.0, 0.25, 0.5};
-  static const Palette kWall{{Kind::kNoise, Kind::kNoise, Kind::kStripes}, 0.0, 1.0, 0.08, 0.3, 0.75, 0.95, 0.78, 0.03, 0.15, 0.4};
-  static const Palette kCeiling{{Kind::kNoise, Kind::kNoise, Kind::kNoise}, 0.0, 1.0, 0.0, 0.08, 0.85, 0.97, 0.85, 0.0, 0.3, 0.5};
+  static const Palette kWall{{Kind::kNoise, Kind::kNoise, Kind::kStripes}, 0.0, 1.0, 0.08, 0.3, 0.75, 0.95, 0.62, 0.03, 0.15, 0.4};
+  static const Palette kCeiling{{Kind::kNoise, Kind::kNoise, Kind::kNoise}, 0.0, 1.0, 0.0, 0.08, 0.85, 0.97, 0.75, 0.0, 0.3, 0.5};
   static const Palette kFabric{{Kind::kNoise, Kind::kSpots, Kind::kStripes}, 0.0, 1.0, 0.35, 0.75, 0.35, 0.8, 0.55, 0.08, 0.1, 0.3};
   static const Palette kBed{{Kind::kChecker, Kind::kStripes, Kind::kSpots}, 0.0, 1.0, 0.2, 0.6, 0.6, 0.95, 0.6, 0.15, 0.15, 0.35};
   static const Palette kCeramic{{Kind::kNoise, Kind::kNoise, Kind::kSpots}, 0.5, 0.65, 0.0, 0.12, 0.82, 0.97, 0.72, 0.0, 0.15, 0.3};

@@ -91,7 +91,8 @@ Renderer::Impl::Impl(const Scene& s, const RenderConfig& c) : scene(&s), config(
   s.validate();
   const Vec3f light = Vec3f(0.35f, 0.85f, 0.4f).normalized();
   const float ambient = static_cast<float>(config.ambient), diffuse = static_cast<float>(config.diffuse);
-  auto shade = [&](const Vec3f& n) { return ambient + diffuse * (0.5f + 0.5f * n.dot(light)); };
+  // Hemisphere light: surfaces facing the sky are brightest, walls differ by orientation.
+  auto shade = [&](const Vec3f& n) { return ambient + diffuse * (0.6f + 0.4f * n.dot(light)); };
   // Group triangles (and copies of their vertices) by instance.
   std::vector<std::vector<std::uint32_t>> by_inst(s.instances.size());
   for (std::size_t t = 0; t < s.triangles.size(); ++t) {

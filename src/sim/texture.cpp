@@ -37,7 +37,7 @@ float valueNoise(int x, int y, int period, std::uint32_t octave) {
 std::vector<float> buildNoiseTable() {
   // Octaves of 64 .. 4 texels: blobs from large to fine, normalised to [0, 1].
   constexpr int kPeriods[] = {4, 8, 16, 32, 64};
-  constexpr float kAmplitudes[] = {0.40f, 0.26f, 0.16f, 0.11f, 0.07f};
+  constexpr float kAmplitudes[] = {0.30f, 0.25f, 0.20f, 0.14f, 0.11f};
   std::vector<float> table(static_cast<std::size_t>(kNoiseTableSize) * kNoiseTableSize);
   for (int y = 0; y < kNoiseTableSize; ++y)
     for (int x = 0; x < kNoiseTableSize; ++x) {
@@ -45,10 +45,15 @@ std::vector<float> buildNoiseTable() {
       for (int o = 0; o < 5; ++o) v += kAmplitudes[o] * valueNoise(x, y, kPeriods[o], static_cast<std::uint32_t>(o));
       table[static_cast<std::size_t>(y) * kNoiseTableSize + x] = v;
     }
-  const auto [lo, hi] = std::minmax_element(table.begin(), table.end());
-  const float l = *lo, range = std::max(*hi - *lo, 1e-6f);
-  for (auto& v : table) v = (v - l) / range;
-  return table;
+  // Histogram equalisation (rank / count): uniform values in [0, 1], so every texture
+  // spans its full base..accent contrast.
+  std::vector<std::uint32_t> order(table.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return table[a] < table[b]; });
+  std::vector<float> equalised(table.size());
+  for (std::size_t rank = 0; rank < order.size(); ++rank)
+    equalised[order[rank]] = static_cast<float>(rank) / static_cast<float>(order.size() - 1);
+  return equalised;
 }
 
 }  // namespace
