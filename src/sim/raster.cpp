@@ -24,7 +24,7 @@ int clipNear(const Vec3f in[3], float near, Vec3f out[4]) {
   return n;
 }
 
-void fillConvex(const Vec2f* poly, int n, const KeyPlane& plane, std::int32_t tri, int width, int height, float* key,
+TANGO_SIMD_CLONES void fillConvex(const Vec2f* poly, int n, const KeyPlane& plane, std::int32_t tri, int width, int height, float* key,
                 std::int32_t* ids) {
   float area2 = 0.0f, y_lo = poly[0].y(), y_hi = poly[0].y();
   for (int i = 0; i < n; ++i) {

@@ -14,6 +14,14 @@
 #include "core/camera.hpp"
 #include "core/geometry.hpp"
 
+// Hot loops get an AVX2 clone chosen at load time where the CPU has it (GCC/Clang
+// function multi-versioning on x86-64 Linux); the default build stays baseline x86-64.
+#if defined(__x86_64__) && defined(__linux__) && (defined(__GNUC__) || defined(__clang__))
+#define TANGO_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define TANGO_SIMD_CLONES
+#endif
+
 namespace tango::sim::raster {
 
 struct KeyPlane {

@@ -43,27 +43,42 @@ inline float textureNoise(const PreparedTexture& tex, float s, float t) {
   return 0.55f * tex.table[j0 * kNoiseTableSize + i0] + 0.45f * tex.table[j1 * kNoiseTableSize + i1];
 }
 
-// Pattern weight in [0, 1] (0 = base colour, 1 = accent) at (s, t).
-inline float texturePattern(const PreparedTexture& tex, float s, float t) {
-  const float n = textureNoise(tex, s, t);
+// Pattern weight in [0, 1] (0 = base colour, 1 = accent) at (s, t), for a kind known
+// at compile time (the renderer's span loops) or at run time.
+// The pattern given the noise value n = textureNoise(tex, s, t).
+template <SurfaceTexture::Kind K>
+inline float texturePatternFromNoise(const PreparedTexture& tex, float n, float s, float t) {
+  using Kind = SurfaceTexture::Kind;
   auto frac = [](float x) { return x - static_cast<float>(static_cast<int>(x + 4096.0f) - 4096); };
+  if constexpr (K == Kind::kStripes) {
+    return 0.55f * (frac(s * tex.inv_scale) < 0.5f ? 1.0f : 0.0f) + 0.45f * n;
+  } else if constexpr (K == Kind::kChecker) {
+    const int a = static_cast<int>(s * tex.inv_scale + 4096.0f) + static_cast<int>(t * tex.inv_scale + 4096.0f);
+    return 0.5f * static_cast<float>(a & 1) + 0.5f * n;
+  } else if constexpr (K == Kind::kWood) {
+    const float ring = frac(t * tex.inv_scale + 3.0f * n);
+    return 0.35f * n + 0.65f * (ring < 0.5f ? 2.0f * ring : 2.0f - 2.0f * ring);
+  } else if constexpr (K == Kind::kSpots) {
+    const float v = (n - 0.5f) * 6.0f;
+    return v < 0.0f ? 0.25f * n : (v > 1.0f ? 1.0f : v);
+  } else {
+    return n;
+  }
+}
+
+template <SurfaceTexture::Kind K>
+inline float texturePatternOf(const PreparedTexture& tex, float s, float t) {
+  return texturePatternFromNoise<K>(tex, textureNoise(tex, s, t), s, t);
+}
+
+inline float texturePattern(const PreparedTexture& tex, float s, float t) {
+  using Kind = SurfaceTexture::Kind;
   switch (tex.kind) {
-    case SurfaceTexture::Kind::kStripes:
-      return 0.55f * (frac(s * tex.inv_scale) < 0.5f ? 1.0f : 0.0f) + 0.45f * n;
-    case SurfaceTexture::Kind::kChecker: {
-      const int a = static_cast<int>(s * tex.inv_scale + 4096.0f) + static_cast<int>(t * tex.inv_scale + 4096.0f);
-      return 0.5f * static_cast<float>(a & 1) + 0.5f * n;
-    }
-    case SurfaceTexture::Kind::kWood: {
-      const float ring = frac(t * tex.inv_scale + 3.0f * n);
-      return 0.35f * n + 0.65f * (ring < 0.5f ? 2.0f * ring : 2.0f - 2.0f * ring);
-    }
-    case SurfaceTexture::Kind::kSpots: {
-      const float v = (n - 0.5f) * 6.0f;
-      return v < 0.0f ? 0.25f * n : (v > 1.0f ? 1.0f : v);
-    }
-    default:
-      return n;
+    case Kind::kStripes: return texturePatternOf<Kind::kStripes>(tex, s, t);
+    case Kind::kChecker: return texturePatternOf<Kind::kChecker>(tex, s, t);
+    case Kind::kWood: return texturePatternOf<Kind::kWood>(tex, s, t);
+    case Kind::kSpots: return texturePatternOf<Kind::kSpots>(tex, s, t);
+    default: return texturePatternOf<Kind::kNoise>(tex, s, t);
   }
 }
 

@@ -1,0 +1,84 @@
+// Renderer and house generator speed. Frames/s = items_per_second of BM_Render*: one
+// item is one 320x240 frame with RGB + depth + instance ids, from random poses on the
+// free floor of a generated house, one thread.
+//   ./build/bench/bench_render --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "sim/house_generator.hpp"
+#include "sim/renderer.hpp"
+
+namespace {
+
+using tango::Pose;
+using tango::Vec3d;
+using tango::sim::Scene;
+
+// Poses at random points of room floors that lie outside every furniture box, with
+// random headings; deterministic.
+std::vector<Pose> floorPoses(const Scene& s, int count, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  auto unit = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  std::vector<const tango::sim::Instance*> floors, furniture;
+  for (const auto& inst : s.instances) {
+    if (inst.category == "floor") floors.push_back(&inst);
+    else if (inst.category != "ceiling" && inst.category != "wall" && inst.category != "rug") furniture.push_back(&inst);
+  }
+  std::vector<Pose> poses;
+  while (static_cast<int>(poses.size()) < count) {
+    const auto& b = floors[rng() % floors.size()]->bounds;
+    const double x = b.min().x() + 0.3 + unit() * (b.sizes().x() - 0.6);
+    const double z = b.min().z() + 0.3 + unit() * (b.sizes().z() - 0.6);
+    bool free = true;
+    for (const auto* f : furniture)
+      if (x > f->bounds.min().x() - 0.15 && x < f->bounds.max().x() + 0.15 && z > f->bounds.min().z() - 0.15 &&
+          z < f->bounds.max().z() + 0.15)
+        free = false;
+    if (free) poses.push_back(Pose{Vec3d(x, 0, z), (unit() * 2 - 1) * 3.14159265358979});
+  }
+  return poses;
+}
+
+void renderFrames(benchmark::State& state, double camera_height_m) {
+  const Scene house = tango::sim::generateHouse(static_cast<std::uint64_t>(state.range(0)));
+  const tango::sim::Renderer renderer(house);
+  const std::vector<Pose> poses = floorPoses(house, 256, 42);
+  tango::CameraConfig camera;  // 320 x 240, hfov 120
+  camera.height_m = camera_height_m;
+  tango::Observation obs;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    renderer.render(poses[i++ % poses.size()], camera, obs);
+    benchmark::DoNotOptimize(obs.rgb.data);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["triangles"] = static_cast<double>(house.triangles.size());
+}
+
+void BM_RenderRobotCamera(benchmark::State& state) { renderFrames(state, 0.4); }
+void BM_RenderMapCamera(benchmark::State& state) { renderFrames(state, 1.31); }
+BENCHMARK(BM_RenderRobotCamera)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RenderMapCamera)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+void BM_GenerateHouse(benchmark::State& state) {
+  std::uint64_t seed = 0;
+  for (auto _ : state) {
+    Scene s = tango::sim::generateHouse(seed++ % 16);
+    benchmark::DoNotOptimize(s.vertices.data());
+  }
+}
+BENCHMARK(BM_GenerateHouse)->Unit(benchmark::kMillisecond);
+
+void BM_RendererSetup(benchmark::State& state) {
+  const Scene house = tango::sim::generateHouse(1);
+  for (auto _ : state) {
+    tango::sim::Renderer renderer(house);
+    benchmark::DoNotOptimize(&renderer);
+  }
+}
+BENCHMARK(BM_RendererSetup)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
