@@ -1,0 +1,64 @@
+#pragma once
+// Scenes from mesh files (glTF/GLB, OBJ, PLY, Collada DAE) through assimp, which stays
+// hidden in the .cpp.
+//
+// Instances: one per mesh node (OBJ object/group, glTF/DAE node), keyed by its name;
+// nodes that share a name form one instance. An unnamed node takes its mesh's name,
+// else "object_<k>". Ids are 1, 2, ... in depth-first node order of the file, so
+// the same file always gives the same ids.
+//
+// Categories: from the optional JSON side file {"<instance name>": "<category>"}
+// (exact name first, then the name without its numeric suffix, lowercased), else
+// categoryFromName(name). Generated names ("object_<k>") get "unknown".
+//
+// Appearance: a part with a diffuse texture (embedded or a file next to the mesh)
+// is SurfaceTexture::Kind::kImage with Scene::vertex_uvs, uv (0, 0) = top-left of the
+// image (col = u * W, row = v * H). Every other part is Kind::kVertexColor: the
+// file's vertex colours where the mesh has them, else its material's diffuse colour
+// written to its vertices; texture.base holds the instance's first material colour.
+//
+// Geometry: node transforms applied, then the up-axis conversion, then unit_scale,
+// so vertices are world metres with y up. The result passes Scene::validate() and has
+// Instance::bounds set.
+//
+// Errors (tango::Error naming the file): missing file, unsupported extension,
+// unreadable/corrupt/truncated file, no triangles, polygon faces with triangulate
+// off, bad side file (not JSON, not an object of strings).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "sim/scene.hpp"
+
+namespace tango::sim {
+
+struct MeshImportOptions {
+  double unit_scale = 1.0;              // metres per file unit
+  std::string up_axis = "y";            // file's up axis: "y" (glTF, OBJ) or "z" (rotated to y-up)
+  bool triangulate = true;              // split polygons into triangles (else polygons are an error)
+  bool join_identical_vertices = true;  // merge vertices equal in position, colour and uv
+  std::string category_file;            // JSON name → category; "" = <file>.categories.json if present
+  void validate() const;                // throws tango::Error naming the bad field
+  template <class V>
+  void visit(V&& v) {
+    v("unit_scale", unit_scale, "metres per file unit");
+    v("up_axis", up_axis, "up axis of the file: y or z (z-up files are rotated to y-up)");
+    v("triangulate", triangulate, "split polygons into triangles");
+    v("join_identical_vertices", join_identical_vertices, "merge identical vertices");
+    v("category_file", category_file, "JSON side file name -> category; empty = <file>.categories.json if present");
+  }
+};
+
+// File extensions importMesh accepts (lowercase, with the dot).
+const std::vector<std::string>& supportedMeshExtensions();
+
+Scene importMesh(const std::filesystem::path& file, const MeshImportOptions& options = {});
+
+// Category of a node name: lowercased, numeric suffixes stripped ("chair_3",
+// "Chair.001", "chair 2" → "chair"), '_' and '-' read as spaces ("Floor_Mat" → "floor
+// mat"), then common synonyms mapped to the vocabulary of scene.hpp ("tv",
+// "television", "monitor" → "tv_monitor"; "couch" → "sofa"; "potted plant" → "plant").
+// "unknown" if nothing is left.
+std::string categoryFromName(const std::string& name);
+
+}  // namespace tango::sim
