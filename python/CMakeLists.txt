@@ -1,0 +1,41 @@
+# The pybind11 module `tango._tango` plus the pure-Python package around it. The build
+# tree is importable: PYTHONPATH=<build>/python python3 -c "import tango".
+#
+# Always the Debian interpreter (numpy, pytest and pybind11 are Debian packages), never a
+# pyenv/virtualenv python3 that happens to be first on PATH.
+set(TANGO_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter the module is built for")
+set(Python3_EXECUTABLE ${TANGO_PYTHON_EXECUTABLE} CACHE FILEPATH "" FORCE)
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.10 CONFIG REQUIRED)
+
+file(GLOB binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+pybind11_add_module(_tango MODULE NO_EXTRAS ${binding_sources})  # no LTO: CI has 2 cores
+target_include_directories(_tango PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(_tango PRIVATE tango::sim nlohmann_json::nlohmann_json)
+set(TANGO_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/tango)
+set_target_properties(_tango PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${TANGO_PYTHON_PACKAGE_DIR})
+
+# The pure-Python files sit next to the extension in the build tree, copied at each build.
+file(GLOB package_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tango/*.py
+     ${CMAKE_CURRENT_SOURCE_DIR}/tango/*.pyi ${CMAKE_CURRENT_SOURCE_DIR}/tango/py.typed)
+add_custom_command(TARGET _tango POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${package_files} ${TANGO_PYTHON_PACKAGE_DIR}
+  COMMENT "Copying the tango Python package next to _tango")
+
+# Debian's interpreter reads /usr/lib/python3/dist-packages (prefix /usr) and
+# <prefix>/lib/python3.X/dist-packages (e.g. /usr/local).
+if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+  set(default_site lib/python3/dist-packages)
+else()
+  set(default_site lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages)
+endif()
+set(TANGO_PYTHON_INSTALL_DIR ${default_site} CACHE STRING "site-packages folder, relative to the install prefix")
+install(TARGETS _tango LIBRARY DESTINATION ${TANGO_PYTHON_INSTALL_DIR}/tango)
+install(FILES ${package_files} DESTINATION ${TANGO_PYTHON_INSTALL_DIR}/tango)
+
+if(TANGO_BUILD_TESTS)
+  add_test(NAME python_tests
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(python_tests PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+endif()

@@ -1,0 +1,110 @@
+// tango (core): camera configuration and intrinsics, poses, commands, npy files.
+#include <pybind11/eigen.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <cmath>
+
+#include "bindings.hpp"
+#include "config_binding.hpp"
+#include "core/camera.hpp"
+#include "core/geometry.hpp"
+#include "core/npy.hpp"
+#include "numpy_mat.hpp"
+
+namespace tango::py_bind {
+
+void bindCore(py::module_& m) {
+  bindConfig<CameraConfig>(m, "CameraConfig", "Pinhole camera of the robot or the simulator.");
+
+  py::class_<Intrinsics>(m, "Intrinsics",
+                         "Pinhole intrinsics. Pixel (row r, col c) has image coordinates u = c, v = r; camera frame "
+                         "x right, y down, z forward.")
+      .def(py::init<>())
+      .def_static("from_config", &Intrinsics::fromConfig, py::arg("config"),
+                  "Square pixels, principal point at the image centre, unless config.reference_intrinsics.")
+      .def_readwrite("fx", &Intrinsics::fx)
+      .def_readwrite("fy", &Intrinsics::fy)
+      .def_readwrite("cx", &Intrinsics::cx)
+      .def_readwrite("cy", &Intrinsics::cy)
+      .def_readwrite("width", &Intrinsics::width)
+      .def_readwrite("height", &Intrinsics::height)
+      .def(
+          "project",
+          [](const Intrinsics& k, const Vec3d& p) {
+            require(p.allFinite() && p.z() > 0, "Intrinsics.project: point ({}, {}, {}): expected finite with z > 0",
+                    p.x(), p.y(), p.z());
+            return k.project(p);
+          },
+          py::arg("point"), "Image coordinates (u, v) of a camera-frame point with z > 0.")
+      .def(
+          "unproject",
+          [](const Intrinsics& k, double u, double v, double depth_m) {
+            require(std::isfinite(u) && std::isfinite(v) && std::isfinite(depth_m) && depth_m >= 0,
+                    "Intrinsics.unproject: (u, v, depth) = ({}, {}, {}): expected finite, depth >= 0", u, v, depth_m);
+            return k.unproject(u, v, depth_m);
+          },
+          py::arg("u"), py::arg("v"), py::arg("depth_m"), "Camera-frame point of pixel (u, v) at planar depth.")
+      .def("__repr__", [](const Intrinsics& k) {
+        return fmt::format("Intrinsics(fx={}, fy={}, cx={}, cy={}, width={}, height={})", k.fx, k.fy, k.cx, k.cy,
+                           k.width, k.height);
+      });
+
+  py::class_<Pose>(m, "Pose", "Agent pose: base position (world metres, y up) and yaw about +y (0 faces -z).")
+      .def(py::init([](const Vec3d& position, double yaw_rad) { return Pose{position, yaw_rad}; }),
+           py::arg("position") = Vec3d::Zero(), py::arg("yaw_rad") = 0.0)
+      .def_readwrite("position", &Pose::position)
+      .def_readwrite("yaw_rad", &Pose::yaw_rad)
+      .def("forward", &Pose::forward, "Unit vector the agent faces, world frame.")
+      .def("__repr__", [](const Pose& p) {
+        return fmt::format("Pose(position=[{}, {}, {}], yaw_rad={})", p.position.x(), p.position.y(), p.position.z(),
+                           p.yaw_rad);
+      });
+
+  py::class_<Command>(m, "Command",
+                      "Controller output for one step: v_m forward (metres per step), yaw_rad > 0 turns RIGHT.")
+      .def(py::init([](double v_m, double yaw_rad) { return Command{v_m, yaw_rad}; }), py::arg("v_m") = 0.0,
+           py::arg("yaw_rad") = 0.0)
+      .def_readwrite("v_m", &Command::v_m)
+      .def_readwrite("yaw_rad", &Command::yaw_rad)
+      .def("__repr__", [](const Command& c) { return fmt::format("Command(v_m={}, yaw_rad={})", c.v_m, c.yaw_rad); });
+
+  m.def("wrap_angle", &wrapAngle, py::arg("angle_rad"), "Wraps an angle into (-pi, pi].");
+  m.def(
+      "world_from_agent", [](const Pose& p) { return Eigen::Matrix4d(worldFromAgent(p).matrix()); }, py::arg("pose"),
+      "4x4 transform from agent-base coordinates (x right, y up, z back) to world.");
+  m.def(
+      "world_from_camera",
+      [](const Pose& p, double camera_height_m) { return Eigen::Matrix4d(worldFromCamera(p, camera_height_m).matrix()); },
+      py::arg("pose"), py::arg("camera_height_m"),
+      "4x4 transform from camera coordinates (x right, y down, z forward) to world.");
+
+  m.def(
+      "read_npy", [](const std::filesystem::path& path) { return arrayFromMat(readNpy(path)); }, py::arg("path"),
+      "Reads a (H, W) or (H, W, C) .npy array through the C++ reader.");
+  m.def(
+      "write_npy",
+      [](const std::filesystem::path& path, const py::array& array) {
+        py::object keep;
+        writeNpy(path, matFromArray(array, "write_npy", &keep));
+      },
+      py::arg("path"), py::arg("array"), "Writes a (H, W) or (H, W, C) array atomically through the C++ writer.");
+
+  // Checks of the numpy bridge for the tests (not public API).
+  auto testing = m.def_submodule("_testing", "internal checks of the numpy <-> cv::Mat bridge");
+  testing.def(
+      "mat_data_address",
+      [](const py::array& array) {
+        py::object keep;
+        return reinterpret_cast<std::uintptr_t>(matFromArray(array, "mat_data_address", &keep).data);
+      },
+      "Address of the pixels of the cv::Mat made from `array`.");
+  testing.def(
+      "mat_roundtrip",
+      [](const py::array& array) {
+        py::object keep;
+        return arrayFromMat(matFromArray(array, "mat_roundtrip", &keep).clone());
+      },
+      "numpy -> cv::Mat -> clone -> numpy.");
+}
+
+}  // namespace tango::py_bind

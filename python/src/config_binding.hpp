@@ -1,0 +1,131 @@
+#pragma once
+// Binds any config struct with a visit() field list (core/config.hpp) as a Python class:
+// one attribute per field (the YAML key), a keyword constructor, __repr__, __eq__,
+// to_dict()/from_dict(), to_yaml()/from_yaml() and validate(), with the defaults in the
+// docstrings. Everything is driven by C::visit(), so no field is spelled here.
+//
+// Unknown keys and wrong value types in from_dict / the constructor raise tango.Error
+// (a ValueError) naming the key; from_dict validates the result.
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "core/config.hpp"
+#include "core/error.hpp"
+
+namespace tango::py_bind {
+namespace py = pybind11;
+
+// Python dict → nlohmann::json through the json module (exact for bool/int/float/str/list).
+inline nlohmann::json jsonFromPython(const py::handle& obj) {
+  const std::string text = py::module_::import("json").attr("dumps")(obj).cast<std::string>();
+  return nlohmann::json::parse(text);
+}
+
+template <class C>
+C configFromDict(const py::dict& d, const char* origin) {
+  C config;
+  applyJson(fieldsOf(config), jsonFromPython(d), origin);
+  config.validate();
+  return config;
+}
+
+// The fields as a Python dict in visit() order, nested configs as nested dicts.
+template <class C>
+py::dict configToDict(C& config) {
+  py::dict d;
+  config.visit([&](const char* key, auto& field, const char*) {
+    using T = std::decay_t<decltype(field)>;
+    if constexpr (std::is_constructible_v<FieldPtr, T*>) d[key] = py::cast(field);
+    else d[key] = configToDict(field);
+  });
+  return d;
+}
+
+// Calls f(field) on the field named `key` of `config`; false if there is none.
+template <class C, class F>
+bool withField(C& config, const std::string& key, F&& f) {
+  bool found = false;
+  config.visit([&](const char* k, auto& field, const char*) {
+    if (!found && key == k) {
+      found = true;
+      f(field);
+    }
+  });
+  return found;
+}
+
+template <class C>
+py::class_<C> bindConfig(py::handle scope, const char* name, const char* doc) {
+  struct FieldInfo {
+    std::string key, doc, default_repr;
+  };
+  std::vector<FieldInfo> infos;
+  C defaults;
+  defaults.visit([&](const char* key, auto& field, const char* field_doc) {
+    infos.push_back({key, field_doc, py::repr(py::cast(field)).template cast<std::string>()});
+  });
+  std::string class_doc = std::string(doc) + "\n\nFields (default):\n";
+  for (const auto& f : infos) class_doc += "  " + f.key + " = " + f.default_repr + ": " + f.doc + "\n";
+
+  py::class_<C> cls(scope, name, class_doc.c_str());
+  cls.def(py::init([](const py::kwargs& kwargs) { return configFromDict<C>(py::dict(kwargs), "keyword arguments"); }),
+          "Defaults, overridden by keyword arguments (validated).");
+  for (const auto& info : infos) {
+    const std::string key = info.key;
+    cls.def_property(
+        key.c_str(),
+        [key](py::object self) {
+          py::object out;
+          withField(self.cast<C&>(), key, [&](auto& field) {
+            out = py::cast(field, py::return_value_policy::reference_internal, self);
+          });
+          return out;
+        },
+        [key](C& self, py::object value) {
+          withField(self, key, [&](auto& field) {
+            using T = std::decay_t<decltype(field)>;
+            try {
+              field = value.cast<T>();
+            } catch (const py::cast_error&) {
+              const std::string expected = py::str(py::cast(field).get_type().attr("__name__"));
+              throw py::type_error(std::string(py::str(value.get_type().attr("__name__"))) + " given for '" + key +
+                                   "': expected " + expected);
+            }
+          });
+        },
+        (info.doc + " (default: " + info.default_repr + ")").c_str());
+  }
+  cls.def("__repr__", [name, infos](py::object self) {
+    std::string s = std::string(name) + "(";
+    for (std::size_t i = 0; i < infos.size(); ++i)
+      s += (i ? ", " : "") + infos[i].key + "=" + std::string(py::repr(self.attr(infos[i].key.c_str())));
+    return s + ")";
+  });
+  cls.def(
+      "to_dict", [](C& self) { return configToDict(self); },
+      "The fields as a dict (nested configs as nested dicts), as in the YAML file.");
+  cls.def_static(
+      "from_dict", [](const py::dict& d) { return configFromDict<C>(d, "from_dict"); }, py::arg("values"),
+      "Defaults overridden by `values`; an unknown key or a wrong type raises tango.Error (a ValueError).");
+  cls.def("to_yaml", [](C& self) { return configToYaml(self); }, "YAML text with the field docs as comments.");
+  cls.def_static(
+      "from_yaml",
+      [](const std::string& text) {
+        C config;
+        loadYamlText(config, text, "from_yaml");
+        return config;
+      },
+      py::arg("text"), "Defaults overridden by YAML text (validated).");
+  cls.def("validate", [](const C& self) { self.validate(); }, "Raises tango.Error naming the first bad field.");
+  cls.def("__eq__", [](C& self, C& other) { return toJson(fieldsOf(self)) == toJson(fieldsOf(other)); });
+  cls.def("__copy__", [](const C& self) { return C(self); });
+  cls.def("__deepcopy__", [](const C& self, py::dict) { return C(self); });
+  return cls;
+}
+
+}  // namespace tango::py_bind
