@@ -1,6 +1,7 @@
 #include "sim/hm3d_semantic.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <unordered_map>
@@ -42,6 +43,16 @@ bool parseInt(const std::string& s, long long& out) {
     return false;
   }
   return used == s.size();
+}
+
+// Nearest texel of an RGB image at uv ((0, 0) = top-left; uv outside [0, 1) repeats).
+std::array<std::uint8_t, 3> texel(const cv::Mat& rgb, const Vec2f& uv) {
+  auto wrap = [](float x, int n) {
+    const int i = static_cast<int>(std::floor((x - std::floor(x)) * static_cast<float>(n)));
+    return std::clamp(i, 0, n - 1);
+  };
+  const auto& p = rgb.at<cv::Vec3b>(wrap(uv.y(), rgb.rows), wrap(uv.x(), rgb.cols));
+  return {p[0], p[1], p[2]};
 }
 
 }  // namespace
@@ -95,8 +106,10 @@ Scene importHm3dSemantic(const fs::path& semantic_mesh, const fs::path& semantic
                          const MeshImportOptions& options) {
   const std::vector<Hm3dSemanticObject> table = readHm3dSemanticTable(semantic_txt);
   detail::LoadedMesh mesh = detail::loadMeshFile(semantic_mesh, options);
-  require(std::any_of(mesh.parts.begin(), mesh.parts.end(), [](auto& p) { return !p.colors.empty(); }),
-          "HM3D semantic mesh '{}' has no vertex colours: expected one colour per object", semantic_mesh.string());
+  require(std::any_of(mesh.parts.begin(), mesh.parts.end(),
+                      [](auto& p) { return !p.colors.empty() || p.texture >= 0; }),
+          "HM3D semantic mesh '{}' has no vertex colours and no colour texture: expected one colour per object",
+          semantic_mesh.string());
 
   std::unordered_map<std::uint32_t, std::size_t> object_of_color;
   std::uint32_t max_id = 0;
@@ -105,34 +118,46 @@ Scene importHm3dSemantic(const fs::path& semantic_mesh, const fs::path& semantic
     max_id = std::max(max_id, table[i].id);
   }
   const std::uint32_t unknown_id = max_id + 1;
+  // The object most samples name, unknown colours ignored, ties to the earlier sample.
+  auto vote = [&](const std::vector<std::uint32_t>& samples) {
+    std::uint32_t id = unknown_id;
+    long best = 0;
+    for (std::uint32_t color : samples) {
+      auto it = object_of_color.find(color);
+      if (it == object_of_color.end()) continue;
+      const long votes = std::count(samples.begin(), samples.end(), color);
+      if (votes > best) {
+        best = votes;
+        id = table[it->second].id;
+      }
+    }
+    return id;
+  };
 
   Scene scene;
   scene.source = semantic_mesh.string();
+  std::vector<std::uint32_t> samples;
   for (const detail::MeshPart& part : mesh.parts) {
+    const cv::Mat* texture = part.colors.empty() && part.texture >= 0 ? &mesh.textures[part.texture] : nullptr;
     const auto offset = static_cast<std::uint32_t>(scene.vertices.size());
     scene.vertices.insert(scene.vertices.end(), part.positions.begin(), part.positions.end());
-    if (part.colors.empty())
-      scene.vertex_colors.insert(scene.vertex_colors.end(), part.positions.size(), {0, 0, 0});
-    else
-      scene.vertex_colors.insert(scene.vertex_colors.end(), part.colors.begin(), part.colors.end());
+    for (std::size_t v = 0; v < part.positions.size(); ++v)
+      scene.vertex_colors.push_back(!part.colors.empty() ? part.colors[v]
+                                    : texture          ? texel(*texture, part.uvs[v])
+                                                       : std::array<std::uint8_t, 3>{0, 0, 0});
     for (const auto& t : part.triangles) {
-      std::uint32_t id = unknown_id;
+      samples.clear();
       if (!part.colors.empty()) {
-        int best_votes = 0;
-        for (int k = 0; k < 3; ++k) {
-          const std::uint32_t color = packColor(part.colors[t[k]]);
-          auto it = object_of_color.find(color);
-          if (it == object_of_color.end()) continue;
-          int votes = 0;
-          for (int j = 0; j < 3; ++j) votes += packColor(part.colors[t[j]]) == color;
-          if (votes > best_votes) {
-            best_votes = votes;
-            id = table[it->second].id;
-          }
-        }
+        for (auto v : t) samples.push_back(packColor(part.colors[v]));
+      } else if (texture) {
+        // Painted textures: sample the centroid and a point near each corner, inside the
+        // triangle, so a corner on a region border does not decide alone.
+        const Vec2f centroid = (part.uvs[t[0]] + part.uvs[t[1]] + part.uvs[t[2]]) / 3.0f;
+        samples.push_back(packColor(texel(*texture, centroid)));
+        for (auto v : t) samples.push_back(packColor(texel(*texture, 0.75f * part.uvs[v] + 0.25f * centroid)));
       }
       scene.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
-      scene.triangle_instance.push_back(id);
+      scene.triangle_instance.push_back(vote(samples));
     }
   }
   require(!scene.triangles.empty(), "HM3D semantic mesh '{}' contains no triangles", semantic_mesh.string());

@@ -1,6 +1,7 @@
 #pragma once
 // HM3D semantic layouts: the semantic mesh (`<scene>.semantic.glb`, or a PLY) whose
-// vertex colours encode object instances, plus its `<scene>.semantic.txt` table.
+// vertex colours or painted texture encode object instances, plus its
+// `<scene>.semantic.txt` table.
 //
 // Table format (HM3D v0.2, as habitat-sim's SemanticScene::loadHM3DHouse reads it):
 //   line 1:   HM3D Semantic Annotations
@@ -35,12 +36,16 @@ std::vector<Hm3dSemanticObject> readHm3dSemanticTable(const std::filesystem::pat
 
 // Scene with one instance per table object that owns triangles (Instance::id = table
 // id, category = categoryFromName(table category), name = table category, texture =
-// kVertexColor with base = its colour). Each triangle goes to the object whose colour
-// most of its 3 vertices carry, colours not in the table ignored (ties: the earlier
-// vertex); triangles with no known colour go to one catch-all instance of category
-// "unknown" with id = largest table id + 1.
-// Scene::vertex_colors keeps the semantic colours. tango::Error as importMesh and
-// readHm3dSemanticTable, or if the mesh has no vertex colours.
+// kVertexColor with base = its colour). A triangle's colour samples are its 3 vertex
+// colours or, for a mesh painted through a texture (the HM3D v0.2 semantic.glb files
+// are), the texels at its uv centroid and at a point a quarter of the way from each
+// corner to the centroid. It goes to the object most samples name, colours not in the
+// table ignored (ties: the earlier sample); triangles with no known colour go to one
+// catch-all instance of category "unknown" with id = largest table id + 1. A triangle
+// that straddles two painted regions goes wholly to one of them.
+// Scene::vertex_colors keeps the semantic colours (texels at the vertex uvs). tango::Error
+// as importMesh and readHm3dSemanticTable, or if the mesh has neither vertex colours nor
+// a colour texture.
 Scene importHm3dSemantic(const std::filesystem::path& semantic_mesh, const std::filesystem::path& semantic_txt,
                          const MeshImportOptions& options = {});
 

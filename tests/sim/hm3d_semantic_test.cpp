@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include "core/error.hpp"
 #include "sim/mesh_fixtures.hpp"
 #include "test_util.hpp"
@@ -99,6 +102,33 @@ TEST(Hm3dSemantic, TrianglesGoToTheInstanceOfTheirColour) {
   EXPECT_NEAR(scene.instances[1].bounds.max().y(), 1.0f, 1e-6);
   EXPECT_EQ(scene.instances[1].texture.base, (std::array<std::uint8_t, 3>{0x12, 0x34, 0x56}));
   EXPECT_EQ(scene.vertex_colors.size(), scene.vertices.size());
+  EXPECT_NO_THROW(scene.validate());
+}
+
+TEST(Hm3dSemantic, PaintedTextureColoursAssignTriangles) {
+  const auto dir = test::tempDir("painted");
+  // Left half of the texture is the floor's colour, right half the armchair's (RGB).
+  cv::Mat rgb(4, 8, CV_8UC3, cv::Scalar(0xD5, 0xC4, 0xB6));
+  rgb(cv::Rect(4, 0, 4, 4)).setTo(cv::Scalar(0x12, 0x34, 0x56));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  ASSERT_TRUE(cv::imwrite((dir / "sem.png").string(), bgr));  // lossless: colours exact
+  test::writeText(dir / "s.mtl", "newmtl sem\nKd 1 1 1\nmap_Kd sem.png\n");
+  // Two quads (2 triangles each): the first maps into the left half, the second into the right.
+  test::writeText(dir / "s.obj",
+                  "mtllib s.mtl\nusemtl sem\n"
+                  "v 0 0 0\nv 1 0 0\nv 1 0 1\nv 0 0 1\nv 2 0 0\nv 3 0 0\nv 3 0 1\nv 2 0 1\n"
+                  "vt 0.05 0.1\nvt 0.45 0.1\nvt 0.45 0.9\nvt 0.05 0.9\n"
+                  "vt 0.55 0.1\nvt 0.95 0.1\nvt 0.95 0.9\nvt 0.55 0.9\n"
+                  "f 1/1 2/2 3/3\nf 1/1 3/3 4/4\nf 5/5 6/6 7/7\nf 5/5 7/7 8/8\n");
+  test::writeText(dir / "s.semantic.txt", kTable);
+  const Scene scene = importHm3dSemantic(dir / "s.obj", dir / "s.semantic.txt");
+  ASSERT_EQ(scene.instances.size(), 2u);
+  EXPECT_EQ(scene.instances[0].id, 1u);
+  EXPECT_EQ(scene.instances[1].id, 7u);
+  EXPECT_EQ(scene.triangle_instance, (std::vector<std::uint32_t>{1, 1, 7, 7}));
+  EXPECT_NEAR(scene.instances[1].bounds.min().x(), 2.0f, 1e-6);
+  ASSERT_EQ(scene.vertex_colors.size(), scene.vertices.size());
   EXPECT_NO_THROW(scene.validate());
 }
 

@@ -134,6 +134,22 @@ void appendRaw(std::string& buf, const T& value) {
   buf.append(reinterpret_cast<const char*>(&value), sizeof(T));
 }
 
+// Binary glTF: 12-byte header, a JSON chunk and a BIN chunk, each padded to 4 bytes.
+inline void writeGlbContainer(const std::filesystem::path& path, std::string json, std::string bin) {
+  while (json.size() % 4) json.push_back(' ');
+  while (bin.size() % 4) bin.push_back('\0');
+  std::string glb = "glTF";
+  appendRaw(glb, std::uint32_t{2});
+  appendRaw(glb, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
+  appendRaw(glb, static_cast<std::uint32_t>(json.size()));
+  glb += "JSON";
+  glb += json;
+  appendRaw(glb, static_cast<std::uint32_t>(bin.size()));
+  glb.append("BIN\0", 4);
+  glb += bin;
+  writeText(path, glb);
+}
+
 // glTF 2.0 (text with a base64 buffer, or binary GLB): one node per box with a
 // translation of min, its mesh a box at the origin with COLOR_0 = the box colour and
 // a white material (so the colours can only come from COLOR_0).
@@ -181,18 +197,36 @@ inline void writeGltf(const std::filesystem::path& path, const std::vector<Box>&
     writeText(path, json);
     return;
   }
-  while (json.size() % 4) json.push_back(' ');
-  while (bin.size() % 4) bin.push_back('\0');
-  std::string glb = "glTF";
-  appendRaw(glb, std::uint32_t{2});
-  appendRaw(glb, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
-  appendRaw(glb, static_cast<std::uint32_t>(json.size()));
-  glb += "JSON";
-  glb += json;
-  appendRaw(glb, static_cast<std::uint32_t>(bin.size()));
-  glb.append("BIN\0", 4);
-  glb += bin;
-  writeText(path, glb);
+  writeGlbContainer(path, std::move(json), std::move(bin));
+}
+
+// GLB node "Painting_1": a unit quad in the xy plane with uvs (0,0) at (0,0) and (1,1)
+// at (1,1) (glTF uv: (0, 0) = top-left), textured by the embedded image `png`.
+inline void writeTexturedGlb(const std::filesystem::path& path, const std::string& png) {
+  std::string bin;
+  const float pos[4][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  const float uv[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  for (const auto& p : pos)
+    for (float x : p) appendRaw(bin, x);
+  for (const auto& t : uv)
+    for (float x : t) appendRaw(bin, x);
+  for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) appendRaw(bin, i);
+  const std::size_t img_off = bin.size();  // 48 + 32 + 24 = 104, 4-aligned
+  bin += png;
+  std::string json = fmt::format(
+      R"({{"asset":{{"version":"2.0"}},"scene":0,"scenes":[{{"nodes":[0]}}],)"
+      R"("nodes":[{{"name":"Painting_1","mesh":0}}],)"
+      R"("meshes":[{{"primitives":[{{"attributes":{{"POSITION":0,"TEXCOORD_0":1}},"indices":2,"material":0}}]}}],)"
+      R"("materials":[{{"pbrMetallicRoughness":{{"baseColorTexture":{{"index":0}}}}}}],)"
+      R"("textures":[{{"source":0}}],"images":[{{"bufferView":3,"mimeType":"image/png"}}],)"
+      R"("accessors":[{{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}},)"
+      R"({{"bufferView":1,"componentType":5126,"count":4,"type":"VEC2"}},)"
+      R"({{"bufferView":2,"componentType":5125,"count":6,"type":"SCALAR"}}],)"
+      R"("bufferViews":[{{"buffer":0,"byteOffset":0,"byteLength":48}},{{"buffer":0,"byteOffset":48,"byteLength":32}},)"
+      R"({{"buffer":0,"byteOffset":80,"byteLength":24}},{{"buffer":0,"byteOffset":{},"byteLength":{}}}],)"
+      R"("buffers":[{{"byteLength":{}}}]}})",
+      img_off, png.size(), bin.size());
+  writeGlbContainer(path, std::move(json), std::move(bin));
 }
 
 }  // namespace tango::test

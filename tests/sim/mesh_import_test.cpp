@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/error.hpp"
 #include "sim/mesh_fixtures.hpp"
@@ -203,6 +204,35 @@ TEST(MeshImport, DiffuseTextureFileGivesImageAndUvs) {
   const Scene plain = importMesh(dir / "quad.obj");
   EXPECT_EQ(plain.instances[0].texture.kind, SurfaceTexture::Kind::kVertexColor);
   EXPECT_TRUE(plain.texture_images.empty());
+}
+
+TEST(MeshImport, EmbeddedGlbTextureGivesImageAndUvs) {
+  const auto dir = test::tempDir("glbtex");
+  cv::Mat rgb(2, 2, CV_8UC3);
+  rgb.at<cv::Vec3b>(0, 0) = {255, 0, 0};  // top-left red, then green, blue, white
+  rgb.at<cv::Vec3b>(0, 1) = {0, 255, 0};
+  rgb.at<cv::Vec3b>(1, 0) = {0, 0, 255};
+  rgb.at<cv::Vec3b>(1, 1) = {255, 255, 255};
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  std::vector<uchar> png;
+  ASSERT_TRUE(cv::imencode(".png", bgr, png));
+  test::writeTexturedGlb(dir / "painting.glb", std::string(png.begin(), png.end()));
+  const Scene scene = importMesh(dir / "painting.glb");
+  ASSERT_EQ(scene.instances.size(), 1u);
+  EXPECT_EQ(scene.instances[0].name, "Painting_1");
+  EXPECT_EQ(scene.instances[0].category, "painting");
+  EXPECT_EQ(scene.instances[0].texture.kind, SurfaceTexture::Kind::kImage);
+  EXPECT_EQ(scene.instances[0].texture.image, 0);
+  ASSERT_EQ(scene.texture_images.size(), 1u);
+  EXPECT_EQ(cv::norm(scene.texture_images[0], rgb, cv::NORM_INF), 0.0);  // decoded, in RGB order
+  EXPECT_TRUE(scene.vertex_colors.empty());  // every part is textured
+  ASSERT_EQ(scene.vertex_uvs.size(), scene.vertices.size());
+  for (std::size_t i = 0; i < scene.vertices.size(); ++i) {
+    // glTF uvs are already top-left based: the writer put uv = (x, y) of each corner.
+    EXPECT_FLOAT_EQ(scene.vertex_uvs[i].x(), scene.vertices[i].x()) << "vertex " << i;
+    EXPECT_FLOAT_EQ(scene.vertex_uvs[i].y(), scene.vertices[i].y()) << "vertex " << i;
+  }
 }
 
 TEST(MeshImport, SameFileGivesSameScene) {
