@@ -12,6 +12,26 @@
 #include "numpy_mat.hpp"
 
 namespace tango::py_bind {
+namespace {
+
+// A config with a list field and a nested config, bound only to test bindConfig.
+struct NestedConfigForTests {
+  int steps = 500;
+  std::vector<std::string> labels{"floor", "rug"};
+  CameraConfig camera;
+  void validate() const {
+    require(steps > 0, "testing.steps = {}: expected > 0", steps);
+    camera.validate();
+  }
+  template <class V>
+  void visit(V&& v) {
+    v("steps", steps, "max steps");
+    v("labels", labels, "category names");
+    v("camera", camera, "camera model");
+  }
+};
+
+}  // namespace
 
 void bindCore(py::module_& m) {
   bindConfig<CameraConfig>(m, "CameraConfig", "Pinhole camera of the robot or the simulator.");
@@ -105,6 +125,7 @@ void bindCore(py::module_& m) {
         return arrayFromMat(matFromArray(array, "mat_roundtrip", &keep).clone());
       },
       "numpy -> cv::Mat -> clone -> numpy.");
+  bindConfig<NestedConfigForTests>(testing, "NestedConfig", "A config with a nested CameraConfig.");
 }
 
 }  // namespace tango::py_bind

@@ -93,18 +93,18 @@ def test_pose_command_and_frames():
 
 @pytest.mark.parametrize("dtype", [np.uint8, np.int8, np.uint16, np.int16, np.int32, np.float32, np.float64])
 @pytest.mark.parametrize("shape", [(3, 5), (3, 5, 3)])
-def test_npy_written_by_tango_reads_in_numpy_and_back(tmp, dtype, shape):
+def test_npy_written_by_tango_reads_in_numpy_and_back(tmp_path, dtype, shape):
     a = (np.arange(np.prod(shape)) % 100).astype(dtype).reshape(shape)
-    tango.write_npy(tmp / "a.npy", a)
-    assert np.array_equal(np.load(tmp / "a.npy"), a)
-    b = tango.read_npy(tmp / "a.npy")
+    tango.write_npy(tmp_path / "a.npy", a)
+    assert np.array_equal(np.load(tmp_path / "a.npy"), a)
+    b = tango.read_npy(tmp_path / "a.npy")
     assert b.dtype == a.dtype and b.shape == a.shape and np.array_equal(a, b)
 
 
-def test_npy_saved_by_numpy_reads_in_tango(tmp):
+def test_npy_saved_by_numpy_reads_in_tango(tmp_path):
     a = np.random.default_rng(3).random((4, 6)).astype(np.float32)
-    np.save(tmp / "n.npy", a)
-    assert np.array_equal(tango.read_npy(str(tmp / "n.npy")), a)
+    np.save(tmp_path / "n.npy", a)
+    assert np.array_equal(tango.read_npy(str(tmp_path / "n.npy")), a)
 
 
 def test_numpy_bridge_shares_memory_both_ways():
@@ -117,14 +117,35 @@ def test_numpy_bridge_shares_memory_both_ways():
     assert np.array_equal(tango._tango._testing.mat_roundtrip(strided), strided)
 
 
-def test_numpy_bridge_rejects_bad_arrays(tmp):
+def test_numpy_bridge_rejects_bad_arrays(tmp_path):
     with pytest.raises(tango.Error, match="dtype"):
-        tango.write_npy(tmp / "c.npy", np.zeros((2, 2), np.complex64))
+        tango.write_npy(tmp_path / "c.npy", np.zeros((2, 2), np.complex64))
     with pytest.raises(tango.Error, match="dimensions"):
-        tango.write_npy(tmp / "d.npy", np.zeros(5, np.float32))
+        tango.write_npy(tmp_path / "d.npy", np.zeros(5, np.float32))
     with pytest.raises(tango.Error, match="channels"):
-        tango.write_npy(tmp / "e.npy", np.zeros((2, 2, 7), np.float32))
+        tango.write_npy(tmp_path / "e.npy", np.zeros((2, 2, 7), np.float32))
     with pytest.raises(tango.Error, match="empty"):
-        tango.write_npy(tmp / "f.npy", np.zeros((0, 3), np.float32))
+        tango.write_npy(tmp_path / "f.npy", np.zeros((0, 3), np.float32))
     with pytest.raises(tango.Error, match="missing.npy"):
-        tango.read_npy(tmp / "missing.npy")
+        tango.read_npy(tmp_path / "missing.npy")
+
+
+def test_nested_configs_are_references_and_nested_dicts():
+    nested = tango._tango._testing.NestedConfig
+    n = nested()
+    n.camera.width = 640  # the nested config is a view into its parent
+    assert n.camera.width == 640
+    n.labels = ["chair"]
+    assert n.to_dict() == {"steps": 500, "labels": ["chair"], "camera": tango.CameraConfig(width=640).to_dict()}
+    n.camera = tango.CameraConfig(height=100)
+    assert (n.camera.width, n.camera.height) == (320, 100)
+    back = nested.from_dict({"camera": {"hfov_deg": 90.0}})
+    assert back.camera.hfov_deg == 90.0 and back.camera.width == 320 and back.steps == 500
+    assert nested.from_dict(n.to_dict()) == n
+    assert "camera=CameraConfig(" in repr(n)
+    with pytest.raises(ValueError, match="camera.widht"):
+        nested.from_dict({"camera": {"widht": 1}})
+    with pytest.raises(tango.Error, match="camera.hfov_deg"):
+        nested.from_dict({"camera": {"hfov_deg": 0.0}})
+    with pytest.raises(tango.Error, match="testing.steps"):
+        nested(steps=0)

@@ -18,8 +18,8 @@ def box_obj(name, lo, hi, first_index):
 
 
 @pytest.fixture
-def room_obj(tmp):
-    path = tmp / "room.obj"
+def room_obj(tmp_path):
+    path = tmp_path / "room.obj"
     path.write_text(box_obj("Chair_2", [0, 0, 0], [0.5, 1, 0.5], 1) + box_obj("sofa.001", [2, 0, 2], [4, 0.8, 3], 9))
     return path
 
@@ -42,8 +42,8 @@ def test_import_obj_instances_categories_bounds(room_obj):
     scene.validate()
 
 
-def test_import_options_and_side_file(room_obj, tmp):
-    side = tmp / "cats.json"
+def test_import_options_and_side_file(room_obj, tmp_path):
+    side = tmp_path / "cats.json"
     side.write_text(json.dumps({"Chair_2": "stool"}))
     options = MeshImportOptions(unit_scale=2.0, category_file=str(side))
     scene = import_mesh(str(room_obj), options)
@@ -52,20 +52,20 @@ def test_import_options_and_side_file(room_obj, tmp):
     assert MeshImportOptions.from_dict(options.to_dict()) == options
 
 
-def test_import_errors_raise_tango_error(room_obj, tmp):
+def test_import_errors_raise_tango_error(room_obj, tmp_path):
     with pytest.raises(tango.Error, match="does not exist"):
-        import_mesh(tmp / "absent.obj")
-    (tmp / "x.stl").write_text("solid\n")
+        import_mesh(tmp_path / "absent.obj")
+    (tmp_path / "x.stl").write_text("solid\n")
     with pytest.raises(tango.Error, match="not supported"):
-        import_mesh(tmp / "x.stl")
-    (tmp / "bad.glb").write_bytes(b"\x00" * 64)
+        import_mesh(tmp_path / "x.stl")
+    (tmp_path / "bad.glb").write_bytes(b"\x00" * 64)
     with pytest.raises(tango.Error, match="bad.glb"):
-        import_mesh(tmp / "bad.glb")
+        import_mesh(tmp_path / "bad.glb")
     with pytest.raises(tango.Error, match="up_axis"):
         MeshImportOptions(up_axis="x")
 
 
-def test_import_hm3d_semantic_pair(tmp):
+def test_import_hm3d_semantic_pair(tmp_path):
     # Two boxes in one PLY, coloured by the table's colours.
     verts, faces = [], []
     for b, (color, lo, hi) in enumerate([((0xD5, 0xC4, 0xB6), (0, 0, 0), (2, 0.1, 2)),
@@ -77,12 +77,12 @@ def test_import_hm3d_semantic_pair(tmp):
               "property uchar red\nproperty uchar green\nproperty uchar blue\nelement face 4\n"
               "property list uchar int vertex_indices\nend_header\n")
     body = "".join(" ".join(str(x) for x in v) + "\n" for v in verts) + "".join(f"3 {a} {b} {c}\n" for a, b, c in faces)
-    (tmp / "s.semantic.ply").write_text(header + body)
-    (tmp / "s.semantic.txt").write_text('HM3D Semantic Annotations\n3,D5C4B6,"floor",0\n5,123456,"tv",1\n')
-    scene = import_hm3d_semantic(tmp / "s.semantic.ply", tmp / "s.semantic.txt")
+    (tmp_path / "s.semantic.ply").write_text(header + body)
+    (tmp_path / "s.semantic.txt").write_text('HM3D Semantic Annotations\n3,D5C4B6,"floor",0\n5,123456,"tv",1\n')
+    scene = import_hm3d_semantic(tmp_path / "s.semantic.ply", tmp_path / "s.semantic.txt")
     assert [(i.id, i.category) for i in scene.instances] == [(3, "floor"), (5, "tv_monitor")]
-    table = tango.sim.read_hm3d_semantic_table(tmp / "s.semantic.txt")
+    table = tango.sim.read_hm3d_semantic_table(tmp_path / "s.semantic.txt")
     assert [(o.id, o.color, o.region_id) for o in table] == [(3, [0xD5, 0xC4, 0xB6], 0), (5, [0x12, 0x34, 0x56], 1)]
-    (tmp / "bad.txt").write_text('HM3D Semantic Annotations\n3,D5C4B6,"floor"\n')
+    (tmp_path / "bad.txt").write_text('HM3D Semantic Annotations\n3,D5C4B6,"floor"\n')
     with pytest.raises(tango.Error, match="line 2"):
-        import_hm3d_semantic(tmp / "s.semantic.ply", tmp / "bad.txt")
+        import_hm3d_semantic(tmp_path / "s.semantic.ply", tmp_path / "bad.txt")
