@@ -34,7 +34,8 @@ namespace tango::sim {
 
 struct MeshImportOptions {
   double unit_scale = 1.0;              // metres per file unit
-  std::string up_axis = "y";            // file's up axis: "y" (glTF, OBJ) or "z" (rotated to y-up)
+  std::string up_axis = "y";            // file's up axis: "y" (glTF, OBJ) or "z" (rotated to y-up);
+                                        // Collada files declare theirs and assimp applies it: keep "y"
   bool triangulate = true;              // split polygons into triangles (else polygons are an error)
   bool join_identical_vertices = true;  // merge vertices equal in position, colour and uv
   std::string category_file;            // JSON name → category; "" = <file>.categories.json if present

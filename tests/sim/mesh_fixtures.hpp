@@ -79,7 +79,7 @@ inline void writePly(const std::filesystem::path& path, const std::vector<Box>& 
 
 // Collada 1.4.1: one node per box, the geometry a box at the origin of size (max - min)
 // placed by a <translate> of min, so node transforms are exercised.
-inline void writeDae(const std::filesystem::path& path, const std::vector<Box>& boxes) {
+inline void writeDae(const std::filesystem::path& path, const std::vector<Box>& boxes, const char* up_axis = "Y_UP") {
   std::string geometries, nodes;
   for (const auto& b : boxes) {
     std::string pos, idx;
@@ -103,7 +103,7 @@ inline void writeDae(const std::filesystem::path& path, const std::vector<Box>& 
   }
   writeText(path, fmt::format(R"(<?xml version="1.0" encoding="utf-8"?>
 <COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
-<asset><unit name="meter" meter="1"/><up_axis>Y_UP</up_axis></asset>
+<asset><unit name="meter" meter="1"/><up_axis>{}</up_axis></asset>
 <library_geometries>
 {}</library_geometries>
 <library_visual_scenes><visual_scene id="scene" name="scene">
@@ -111,7 +111,7 @@ inline void writeDae(const std::filesystem::path& path, const std::vector<Box>& 
 <scene><instance_visual_scene url="#scene"/></scene>
 </COLLADA>
 )",
-                              geometries, nodes));
+                              up_axis, geometries, nodes));
 }
 
 inline std::string base64(const std::string& bytes) {

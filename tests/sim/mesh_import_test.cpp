@@ -130,6 +130,14 @@ TEST(MeshImport, ColladaNodesApplyTransforms) {
   expectThreeBoxes(importMesh(dir / "room.dae"));
 }
 
+TEST(MeshImport, ColladaDeclaredZUpIsConvertedWithoutTheOption) {
+  const auto dir = test::tempDir("daezup");
+  test::writeDae(dir / "room.dae", {{"Chair_1", {0, 0, 0}, {0.5f, 1, 0.5f}, {1, 1, 1}}}, "Z_UP");
+  const Scene scene = importMesh(dir / "room.dae");  // up_axis stays "y": the file says Z_UP itself
+  ASSERT_EQ(scene.instances.size(), 1u);
+  expectBounds(scene.instances[0], {"", {0, 0, -1}, {0.5f, 0.5f, 0}, {}});  // (x, y, z) → (x, z, -y)
+}
+
 TEST(MeshImport, PlyVertexColoursAreKept) {
   const auto dir = test::tempDir("ply");
   test::writePly(dir / "scan.ply", threeBoxes());
