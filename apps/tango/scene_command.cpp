@@ -9,7 +9,7 @@
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "sim/dataset.hpp"
-#include "sim/house_generator.hpp"
+#include "sim/episode.hpp"
 #include "sim/navmesh.hpp"
 #include "sim/renderer.hpp"
 #include "sim/top_down_map.hpp"
@@ -19,57 +19,72 @@ namespace {
 
 struct ShowOptions {
   std::optional<std::uint64_t> house;
+  std::string mesh;
   std::string episode_dir;
   std::string out;
-  std::vector<std::string> overrides;  // house.* / top_down.* settings
+  std::vector<std::string> overrides;  // house.*, mesh_import.*, navmesh.*, top_down.* settings
 };
 
 // House and picture settings that --set can reach.
 struct ShowConfig {
   sim::HouseConfig house;
+  sim::MeshImportOptions mesh_import;
   sim::NavMeshConfig navmesh;
+  sim::RenderConfig render;
   sim::TopDownOptions top_down;
   void validate() const {
     house.validate();
+    mesh_import.validate();
     navmesh.validate();
+    render.validate();
     top_down.validate();
   }
   template <class V>
   void visit(V&& v) {
     v("house", house, "procedural house generator");
+    v("mesh_import", mesh_import, "mesh import");
+    v("render", render, "renderer");
     v("navmesh", navmesh, "navigation mesh");
     v("top_down", top_down, "picture settings");
   }
 };
 
 void runShow(const ShowOptions& o) {
-  require(o.house || !o.episode_dir.empty(), "scene show: expected --house SEED or --episode DIR");
-  require(!o.out.empty(), "scene show: expected --out FILE.png");
+  const int sources = (o.house ? 1 : 0) + (o.mesh.empty() ? 0 : 1);
+  require(sources <= 1, "scene show: expected one of --house SEED and --mesh FILE, not both");
+  require(sources == 1 || !o.episode_dir.empty(), "scene show: expected --house SEED, --mesh FILE or --episode DIR");
   ShowConfig config;
   std::optional<sim::Episode> episode;
-  std::uint64_t seed = o.house.value_or(0);
+  sim::SceneRef ref;
   if (!o.episode_dir.empty()) {
     episode = sim::loadEpisode(o.episode_dir);
-    require(episode->scene.kind == sim::SceneRef::Kind::kHouse,
-            "scene show: episode '{}' uses {}: only procedural houses can be shown by this build", episode->id,
-            episode->scene.describe());
-    require(!o.house || *o.house == episode->scene.house_seed,
-            "scene show: --house {} but episode '{}' belongs to house seed {}", seed, episode->id,
-            episode->scene.house_seed);
-    seed = episode->scene.house_seed;
-    config.house = episode->scene.house;
+    ref = episode->scene;
+    config.house = ref.house;
+    config.mesh_import = ref.mesh_import;
     config.navmesh = episode->navmesh;
   }
+  if (o.house) {
+    require(!episode || (ref.kind == sim::SceneRef::Kind::kHouse && ref.house_seed == *o.house),
+            "scene show: --house {} but episode '{}' belongs to {}", *o.house, episode->id, ref.describe());
+    ref.kind = sim::SceneRef::Kind::kHouse;
+    ref.house_seed = *o.house;
+  }
+  if (!o.mesh.empty()) {
+    ref.kind = sim::SceneRef::Kind::kMesh;
+    ref.mesh_path = o.mesh;
+  }
   applyOverrides(config, o.overrides);
-  const sim::Scene scene = sim::generateHouse(seed, config.house);
+  ref.house = config.house;
+  ref.mesh_import = config.mesh_import;
+  const sim::Scene scene = sim::loadScene(ref);
   const sim::NavMesh navmesh = sim::NavMesh::build(scene, config.navmesh);
-  const sim::Renderer renderer(scene);
+  const sim::Renderer renderer(scene, config.render);
   const cv::Mat rgb = sim::drawTopDownMap(scene, navmesh, renderer, episode ? &*episode : nullptr, config.top_down);
   cv::Mat bgr;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
   writeImageAtomic(o.out, bgr);
-  std::printf("wrote %s (%dx%d, house seed %llu%s)\n", o.out.c_str(), rgb.cols, rgb.rows,
-              static_cast<unsigned long long>(seed), episode ? (", episode " + episode->id).c_str() : "");
+  std::printf("wrote %s (%dx%d, %s%s)\n", o.out.c_str(), rgb.cols, rgb.rows, ref.describe().c_str(),
+              episode ? (", episode " + episode->id).c_str() : "");
 }
 
 const CommandRegistrar kRegistrar("scene", [](CLI::App& app) {
@@ -78,9 +93,10 @@ const CommandRegistrar kRegistrar("scene", [](CLI::App& app) {
   auto o = std::make_shared<ShowOptions>();
   auto* show = group->add_subcommand("show", "top-down PNG: navigable area, instances, an episode's teach path");
   show->add_option("--house", o->house, "procedural house seed");
+  show->add_option("--mesh", o->mesh, "mesh file (glb, gltf, obj, ply, dae)");
   show->add_option("--episode", o->episode_dir, "episode folder: draw its teach path (and use its house)");
   show->add_option("--out", o->out, "output PNG")->required();
-  show->add_option("--set", o->overrides, "override a setting: key=value (house.*, navmesh.*, top_down.*)");
+  show->add_option("--set", o->overrides, "override a setting: key=value (house.*, mesh_import.*, navmesh.*, render.*, top_down.*)");
   show->callback([o] { runShow(*o); });
 });
 

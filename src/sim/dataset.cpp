@@ -101,7 +101,8 @@ json episodeToJson(const Episode& e) {
        {{"kind", house ? "house" : "mesh"},
         {"house_seed", e.scene.house_seed},
         {"house", configToJson(e.scene.house)},
-        {"mesh_path", e.scene.mesh_path}}},
+        {"mesh_path", e.scene.mesh_path},
+        {"mesh_import", configToJson(e.scene.mesh_import)}}},
       {"navmesh", configToJson(e.navmesh)},
       {"generator_seed", e.seed},
       {"goal",
@@ -129,6 +130,7 @@ Episode episodeFromJson(const json& j, const std::string& origin) {
   e.scene.house_seed = r.uint64(scene, "house_seed", "scene.house_seed");
   r.config(scene, "house", "scene.house", e.scene.house);
   e.scene.mesh_path = r.string(scene, "mesh_path", "scene.mesh_path");
+  r.config(scene, "mesh_import", "scene.mesh_import", e.scene.mesh_import);
   r.config(j, "navmesh", "navmesh", e.navmesh);
   e.seed = r.uint64(j, "generator_seed", "generator_seed");
 

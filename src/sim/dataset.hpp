@@ -4,7 +4,8 @@
 //   DIR/images/00000.png      teach RGB, 8-bit, one per teach pose (5-digit index)
 //   DIR/depth/00000.png       teach depth, 16-bit, millimetres (0 = no hit)
 //   DIR/instances/00000.png   teach instance ids, 16-bit (0 = none)
-// episode.json keys: id, scene {kind "house"|"mesh", house_seed, house {...}, mesh_path},
+// episode.json keys: id, scene {kind "house"|"mesh", house_seed, house {...}, mesh_path,
+// mesh_import {...}},
 // navmesh {...}, generator_seed, goal {instance_id, category, position [x,y,z],
 // object_center [x,y,z]}, teach {camera {...CameraConfig}, poses [{position, yaw_rad}],
 // geodesic_to_goal_m [...]}, robot_camera {...}, starts {easy|hard|full: {index, geodesic_m}},

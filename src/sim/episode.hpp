@@ -13,6 +13,7 @@
 #include "core/camera.hpp"
 #include "core/geometry.hpp"
 #include "sim/house_generator.hpp"
+#include "sim/mesh_import.hpp"
 #include "sim/navmesh.hpp"
 
 namespace tango::sim {
@@ -81,8 +82,13 @@ struct SceneRef {
   std::uint64_t house_seed = 0;  // kHouse
   HouseConfig house;             // kHouse
   std::string mesh_path;         // kMesh
+  MeshImportOptions mesh_import; // kMesh
   std::string describe() const;  // "house seed 7" / "mesh 'x.glb'"
 };
+
+// The scene a SceneRef names: generateHouse(house_seed, house) or importMesh(mesh_path,
+// mesh_import); tango::Error from either (naming the file for meshes).
+Scene loadScene(const SceneRef& ref);
 
 // A seen-but-unvisited instance of the teach run (spec §14.1) for the alt-goal task.
 struct AltGoal {

@@ -92,6 +92,18 @@ TEST_F(DatasetCommand, CheckNamesTheDamagedFile) {
   expectError(tango("scene show --episode " + ep.string() + " --out " + (copy / "x.png").string()), "not valid JSON");
 }
 
+TEST(SceneCommand, ShowsAMeshFile) {
+  const fs::path dir = test::tempDir("mesh");
+  // A 6×6 m floor (facing up) and a box named chair, in OBJ.
+  test::writeBytes(dir / "room.obj",
+                   "o floor\nv 0 0 0\nv 0 0 6\nv 6 0 6\nv 6 0 0\nf 1 2 3 4\n"
+                   "o chair\nv 2 0 2\nv 2 0.8 2\nv 2.5 0.8 2\nv 2.5 0 2\nf 5 6 7 8\n");
+  const CommandRun r = tango("scene show --mesh " + (dir / "room.obj").string() + " --out " + (dir / "top.png").string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("mesh '"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_regular_file(dir / "top.png"));
+}
+
 TEST(DatasetCommandArgs, RejectsBadArguments) {
   const fs::path dir = test::tempDir("args");
   expectError(tango("dataset make --houses 0 --out " + (dir / "a").string()), "dataset.houses = 0");
@@ -108,7 +120,10 @@ TEST(DatasetCommandArgs, RejectsBadArguments) {
   EXPECT_TRUE(fs::is_regular_file(dir / "full" / "keep.txt"));
   EXPECT_NE(tango("dataset make --houses 1").code, 0);  // --out is required (CLI11 message)
   expectError(tango("dataset check " + (dir / "nowhere").string()), "missing dataset.json");
-  expectError(tango("scene show --out " + (dir / "x.png").string()), "expected --house SEED or --episode DIR");
+  expectError(tango("scene show --out " + (dir / "x.png").string()), "expected --house SEED, --mesh FILE or --episode DIR");
+  expectError(tango("scene show --house 1 --mesh x.obj --out " + (dir / "x.png").string()), "not both");
+  expectError(tango("scene show --mesh " + (dir / "none.obj").string() + " --out " + (dir / "x.png").string()),
+              "none.obj");
   expectError(tango("scene show --episode " + (dir / "nowhere").string() + " --out " + (dir / "x.png").string()),
               "missing episode.json");
 }
