@@ -108,6 +108,37 @@ std::optional<Episode> tryStart(const EpisodeSceneContext& ctx, const Vec3d& app
   return e;
 }
 
+// Goal categories of the reference episode set (spec §2.1: chair 47, plant 20, bed 13, sofa 11,
+// tv_monitor 10, toilet 7 of 108; table is ours and rare).
+double categoryWeight(const std::string& category) {
+  static const std::map<std::string, double> k{{"chair", 47}, {"plant", 20},     {"bed", 13}, {"sofa", 11},
+                                               {"tv_monitor", 10}, {"toilet", 7}, {"table", 5}};
+  const auto it = k.find(category);
+  return it == k.end() ? 5.0 : it->second;
+}
+
+// Seeded weighted random order (Efraimidis-Spirakis keys u^(1/w)): each instance weighs its
+// category's reference frequency divided by the number of instances of that category in the
+// scene, so a house full of plants still yields mostly chairs, like the reference set.
+std::vector<std::uint32_t> weightedGoalOrder(const Scene& scene, const std::vector<std::uint32_t>& ids,
+                                             std::mt19937_64& rng) {
+  std::map<std::string, int> per_category;
+  for (auto id : ids) ++per_category[scene.instance(id)->category];
+  std::uniform_real_distribution<double> uniform(1e-12, 1.0);
+  std::vector<std::pair<double, std::uint32_t>> keyed;
+  for (auto id : ids) {
+    const std::string& category = scene.instance(id)->category;
+    const double w = categoryWeight(category) / per_category[category];
+    keyed.emplace_back(std::log(uniform(rng)) / w, id);
+  }
+  std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first > b.first : a.second < b.second;
+  });
+  std::vector<std::uint32_t> out;
+  for (const auto& k : keyed) out.push_back(k.second);
+  return out;
+}
+
 }  // namespace
 
 std::uint64_t deriveSeed(std::uint64_t seed, std::uint64_t index) {
@@ -129,7 +160,7 @@ std::vector<Episode> generateEpisodes(const EpisodeSceneContext& ctx, int count,
   require(!goals.empty(), "{}: no instance of a goal category ({}): expected at least one", where,
           fmt::join(goalCategories(), ", "));
   std::mt19937_64 rng(deriveSeed(seed, 0));
-  std::shuffle(goals.begin(), goals.end(), rng);
+  goals = weightedGoalOrder(ctx.scene, goals, rng);
 
   std::vector<Episode> episodes;
   std::size_t next_goal = 0;

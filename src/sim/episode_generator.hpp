@@ -1,7 +1,8 @@
 #pragma once
 // Generating episodes in a scene (spec §2.1, §3.4, §3.5, §14.1). For each episode:
 //  1. a goal instance of a goal category (goalCategories()), not used by an earlier episode
-//     of the scene, in a seeded order;
+//     of the scene, in a seeded random order weighted towards the reference set's category
+//     frequencies (chair 47 %, plant 20 %, bed, sofa, tv_monitor, toilet; table rare);
 //  2. an approach point 0.6-1.0 m from the goal's bounding box (16 directions × 3 distances,
 //     seeded order) that snaps onto the navmesh, from which the goal covers at least
 //     min_goal_fraction of the teach image when faced;
