@@ -31,10 +31,12 @@ inline void writeBytes(const std::filesystem::path& p, const std::string& bytes)
   out << bytes;
 }
 
-// Path of the built `tango` executable (set by CTest through TANGO_BINARY_DIR).
+// Path of the built `tango` executable: $TANGO_BINARY_DIR/bin/tango, else bin/tango beside
+// the test executable's folder (build/tests/x_tests → build/bin/tango), as CTest's
+// gtest_discover_tests does not always pass the ENVIRONMENT property.
 inline std::string tangoExe() {
-  const char* b = std::getenv("TANGO_BINARY_DIR");
-  return std::string(b ? b : ".") + "/bin/tango";
+  if (const char* b = std::getenv("TANGO_BINARY_DIR")) return std::string(b) + "/bin/tango";
+  return (std::filesystem::read_symlink("/proc/self/exe").parent_path().parent_path() / "bin" / "tango").string();
 }
 
 }  // namespace tango::test
