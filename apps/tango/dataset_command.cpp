@@ -11,6 +11,7 @@
 #include "core/progress.hpp"
 #include "sim/dataset.hpp"
 #include "sim/dataset_maker.hpp"
+#include "sim/episode_generator.hpp"
 
 namespace tango::app {
 namespace {
@@ -44,11 +45,19 @@ void runMake(const MakeOptions& o) {
               index.house_seeds.size(), index.skipped_house_seeds.size(), o.out.c_str());
 }
 
-void runCheck(const std::string& dir) {
+void runCheck(const std::string& dir, bool scenes) {
   const sim::DatasetIndex index = sim::loadDatasetIndex(dir);
   std::size_t frames = 0;
-  for (const auto& name : index.episodes) frames += sim::loadEpisodeFolder(std::filesystem::path(dir) / name).frames.size();
-  std::printf("%s: %zu episodes, %zu teach images, all valid\n", dir.c_str(), index.episodes.size(), frames);
+  for (const auto& name : index.episodes) {
+    const sim::EpisodeFolder folder = sim::loadEpisodeFolder(std::filesystem::path(dir) / name);
+    frames += folder.frames.size();
+    if (scenes) {
+      const sim::Scene scene = sim::loadScene(folder.episode.scene);
+      sim::checkEpisodeInScene(folder.episode, sim::NavMesh::build(scene, folder.episode.navmesh));
+    }
+  }
+  std::printf("%s: %zu episodes, %zu teach images, all valid%s\n", dir.c_str(), index.episodes.size(), frames,
+              scenes ? " (poses on their scenes' navmeshes)" : "");
 }
 
 const CommandRegistrar kRegistrar("dataset", [](CLI::App& app) {
@@ -68,9 +77,11 @@ const CommandRegistrar kRegistrar("dataset", [](CLI::App& app) {
   make->callback([make_opts] { runMake(*make_opts); });
 
   auto check_dir = std::make_shared<std::string>();
+  auto check_scenes = std::make_shared<bool>(false);
   auto* check = group->add_subcommand("check", "load and validate every episode of a dataset");
   check->add_option("dir", *check_dir, "dataset folder")->required();
-  check->callback([check_dir] { runCheck(*check_dir); });
+  check->add_flag("--scenes", *check_scenes, "also rebuild each scene and check the poses lie on its navmesh");
+  check->callback([check_dir, check_scenes] { runCheck(*check_dir, *check_scenes); });
 });
 
 }  // namespace

@@ -280,6 +280,22 @@ std::optional<AltGoal> selectAltGoal(const Scene& scene, const NavMesh& navmesh,
   return best;
 }
 
+void checkEpisodeInScene(const Episode& episode, const NavMesh& navmesh) {
+  for (std::size_t i = 0; i < episode.teach_poses.size(); ++i) {
+    const Vec3d& p = episode.teach_poses[i].position;
+    require(navmesh.isNavigable(p) && std::isfinite(navmesh.geodesicDistance(p, episode.goal_position)),
+            "episode '{}': teach pose {} at ({:.3f}, {:.3f}, {:.3f}) is not on the navmesh of {} or cannot reach the "
+            "goal: expected a navigable position connected to the goal",
+            episode.id, i, p.x(), p.y(), p.z(), episode.scene.describe());
+  }
+  if (episode.alt_goal) {
+    const Vec3d& p = episode.alt_goal->position;
+    require(std::isfinite(navmesh.geodesicDistance(p, episode.goal_position)),
+            "episode '{}': alt goal at ({:.3f}, {:.3f}, {:.3f}) cannot reach the goal on the navmesh of {}", episode.id,
+            p.x(), p.y(), p.z(), episode.scene.describe());
+  }
+}
+
 double geodesicToGoal(const NavMesh& navmesh, const Vec3d& position, const Episode& episode) {
   return navmesh.geodesicDistance(position, episode.goal_position);
 }

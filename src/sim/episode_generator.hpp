@@ -55,6 +55,10 @@ std::vector<Observation> renderTeachRun(const Renderer& renderer, const Episode&
 std::optional<AltGoal> selectAltGoal(const Scene& scene, const NavMesh& navmesh, const Episode& episode,
                                      const std::vector<Observation>& frames, const EpisodeConfig& config);
 
+// tango::Error naming the pose unless every teach pose (and the alt goal) lies on `navmesh`
+// and reaches the goal position: catches an episode used with the wrong scene or edited by hand.
+void checkEpisodeInScene(const Episode& episode, const NavMesh& navmesh);
+
 // Success rule (spec §3.4): geodesic from `position` to the goal position (the last teach
 // pose) <= episode.success_distance_m. Evaluation checks it before every step, for at most
 // episode.max_steps steps.

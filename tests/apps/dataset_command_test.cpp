@@ -62,7 +62,7 @@ TEST_F(DatasetCommand, MakesAndChecksADataset) {
     EXPECT_TRUE(fs::is_regular_file(ep / "episode.json"));
     EXPECT_TRUE(fs::is_regular_file(ep / "images" / "00000.png"));
   }
-  const CommandRun check = tango("dataset check " + dir_.string());
+  const CommandRun check = tango("dataset check --scenes " + dir_.string());
   EXPECT_EQ(check.code, 0) << check.output;
   EXPECT_NE(check.output.find("2 episodes"), std::string::npos) << check.output;
 }

@@ -113,6 +113,18 @@ TEST(GenerateEpisodes, FailsClearlyOnUnusableScenes) {
   EXPECT_THROW(generateEpisodes(no_goals.context(), 2, 1, EpisodeConfig{}), Error);  // one goal instance, two episodes
 }
 
+TEST(CheckEpisodeInScene, NamesAPoseOffTheNavmesh) {
+  Episode e = episodes().front();
+  EXPECT_NO_THROW(checkEpisodeInScene(e, world().navmesh));
+  e.teach_poses[5].position = Vec3d(40.0, 0.0, 40.0);  // outside the house
+  try {
+    checkEpisodeInScene(e, world().navmesh);
+    FAIL();
+  } catch (const Error& err) {
+    EXPECT_NE(std::string(err.what()).find("teach pose 5 at (40.000"), std::string::npos) << err.what();
+  }
+}
+
 TEST(RenderTeachRun, StoresQuantisedDepthAndSelectsAltGoal) {
   const Episode& e = episodes().front();
   const auto frames = renderTeachRun(world().renderer, e);
