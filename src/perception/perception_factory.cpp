@@ -1,6 +1,7 @@
 // The one place that knows every back-end: adding one means a branch here.
 #include "core/error.hpp"
 #include "perception/depth_source.hpp"
+#include "perception/dnn/dnn_backends.hpp"
 #include "perception/gt/gt_backends.hpp"
 #include "perception/perception_config.hpp"
 #include "perception/segment_matcher.hpp"
@@ -23,6 +24,7 @@ void PerceptionConfig::validate() const {
   oneOf("depth", depth, {"sensor", "dnn"});
   oneOf("traversability", traversability, {"gt", "geometric", "dnn"});
   gt.validate();
+  dnn.validate();
 }
 
 PerceptionConfig perceptionPreset(const std::string& name) {
@@ -48,24 +50,32 @@ PerceptionConfig perceptionPreset(const std::string& name) {
 std::unique_ptr<Segmenter> makeSegmenter(const PerceptionConfig& config, const PerceptionContext& context) {
   config.validate();
   if (config.segmenter == "gt") return makeGtSegmenter(config.gt, context);
+  if (config.segmenter == "dnn")
+    return makeFastSamSegmenter(config.dnn.fastsam, {context.camera.width, context.camera.height});
   fail("perception.segmenter = '{}': back-end not built into this tango", config.segmenter);
 }
 
 std::unique_ptr<SegmentMatcher> makeSegmentMatcher(const PerceptionConfig& config, const PerceptionContext& context) {
   config.validate();
   if (config.matcher == "gt") return makeGtSegmentMatcher();
+  if (config.matcher == "dnn")
+    return makeSuperPointLightGlue(config.dnn.superpoint, config.dnn.lightglue,
+                                   {context.camera.width, context.camera.height});
   fail("perception.matcher = '{}': back-end not built into this tango", config.matcher);
 }
 
 std::unique_ptr<DepthSource> makeDepthSource(const PerceptionConfig& config, const PerceptionContext& context) {
   config.validate();
   if (config.depth == "sensor") return makeSensorDepth();
+  if (config.depth == "dnn")
+    return makeDepthAnything(config.dnn.depth_anything, {context.camera.width, context.camera.height});
   fail("perception.depth = '{}': back-end not built into this tango", config.depth);
 }
 
 std::unique_ptr<Traversability> makeTraversability(const PerceptionConfig& config, const PerceptionContext& context) {
   config.validate();
   if (config.traversability == "gt") return makeGtTraversability(context);
+  if (config.traversability == "dnn") return makeClipTraversability(config.dnn.clip);
   fail("perception.traversability = '{}': back-end not built into this tango", config.traversability);
 }
 

@@ -130,7 +130,8 @@ std::vector<IndexMatch> filterMatchScores(const cv::Mat& scores, double threshol
 }
 
 std::vector<IndexMatch> mutualNearestMatches(const cv::Mat& desc0, const cv::Mat& desc1, double min_similarity) {
-  require(desc0.type() == CV_32F && desc1.type() == CV_32F && (desc0.empty() || desc1.empty() || desc0.cols == desc1.cols),
+  const bool same_dims = desc0.empty() || desc1.empty() || desc0.cols == desc1.cols;
+  require(desc0.type() == CV_32F && desc1.type() == CV_32F && same_dims,
           "mutualNearestMatches: expected CV_32F descriptors of one size");
   if (desc0.empty() || desc1.empty()) return {};
   const cv::Mat sim = desc0 * desc1.t();

@@ -63,7 +63,8 @@ class SuperPointLightGlue final : public SegmentMatcher {
     f->net = selectKeypoints(heat, sp_.detection_threshold, sp_.remove_borders, sp_.max_keypoints);
     f->descriptors = sampleDescriptors(out[1], f->net.points);
     // LightGlue's rescale: (k + 0.5) / scale - 0.5 per axis.
-    const double sx = static_cast<double>(net.width) / obs.rgb.cols, sy = static_cast<double>(net.height) / obs.rgb.rows;
+    const double sx = static_cast<double>(net.width) / obs.rgb.cols;
+    const double sy = static_cast<double>(net.height) / obs.rgb.rows;
     for (const auto& p : f->net.points)
       f->keypoints.emplace_back(static_cast<float>((p.x + 0.5) / sx - 0.5), static_cast<float>((p.y + 0.5) / sy - 0.5));
     return f;
