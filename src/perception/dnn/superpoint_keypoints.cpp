@@ -1,4 +1,5 @@
 // SuperPoint / LightGlue post-processing on plain arrays (superpoint_lightglue.hpp).
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -134,7 +135,13 @@ std::vector<IndexMatch> mutualNearestMatches(const cv::Mat& desc0, const cv::Mat
   require(desc0.type() == CV_32F && desc1.type() == CV_32F && same_dims,
           "mutualNearestMatches: expected CV_32F descriptors of one size");
   if (desc0.empty() || desc1.empty()) return {};
-  const cv::Mat sim = desc0 * desc1.t();
+  // Eigen's GEMM: several times faster than cv::gemm without a BLAS (2048^2 x 256).
+  using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const cv::Mat a = desc0.isContinuous() ? desc0 : desc0.clone(), b = desc1.isContinuous() ? desc1 : desc1.clone();
+  cv::Mat sim(a.rows, b.rows, CV_32F);
+  Eigen::Map<RowMajor>(sim.ptr<float>(), sim.rows, sim.cols).noalias() =
+      Eigen::Map<const RowMajor>(a.ptr<float>(), a.rows, a.cols) *
+      Eigen::Map<const RowMajor>(b.ptr<float>(), b.rows, b.cols).transpose();
   std::vector<IndexMatch> out;
   for (const auto& [i, j] : filterMatchScores(sim, 0.0))
     if (sim.at<float>(i, j) >= min_similarity) out.emplace_back(i, j);
