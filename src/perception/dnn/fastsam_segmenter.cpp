@@ -133,43 +133,69 @@ Segments assembleSegments(const std::vector<Detection>& detections, const cv::Ma
   require(protos.dims == 4 && protos.size[0] == 1 && protos.type() == CV_32F,
           "FastSAM output1 {}: expected [1, {}, H/4, W/4] float", shapeString(blobShape(protos)), kNumMasks);
   const int nm = protos.size[1], mh = protos.size[2], mw = protos.size[3];
-  const cv::Mat proto_rows(nm, mh * mw, CV_32F, const_cast<float*>(protos.ptr<float>()));
+  const int f = box.input.width / mw;  // input pixels per prototype cell (4)
+  require(f >= 1 && box.input.width == f * mw && box.input.height == f * mh,
+          "FastSAM output1 {}: expected the net input {}x{} divided by a whole factor", shapeString(blobShape(protos)),
+          box.input.width, box.input.height);
   Segments segs;
   segs.width = image.width;
   segs.height = image.height;
-  if (detections.empty()) return segs;
-  cv::Mat coeffs(static_cast<int>(detections.size()), nm, CV_32F);
-  for (std::size_t i = 0; i < detections.size(); ++i) {
-    require(static_cast<int>(detections[i].coeffs.size()) == nm, "FastSAM: detection has {} coefficients, {} protos",
-            detections[i].coeffs.size(), nm);
-    std::copy(detections[i].coeffs.begin(), detections[i].coeffs.end(), coeffs.ptr<float>(static_cast<int>(i)));
-  }
-  cv::Mat logits = coeffs * proto_rows;  // detections x (mh * mw)
-  const double sx = static_cast<double>(mw) / box.input.width, sy = static_cast<double>(mh) / box.input.height;
+  const float* proto = protos.ptr<float>();
+  const std::size_t plane = static_cast<std::size_t>(mh) * mw;
   const cv::Rect unpadded(cv::Point(box.left, box.top), box.resized);
-  cv::Mat prob(mh, mw, CV_32F), upsampled, at_image, binary;
-  for (std::size_t i = 0; i < detections.size(); ++i) {
-    // ultralytics crop_mask: keep proto cells whose index lies in [x1, x2) x [y1, y2).
-    const cv::Rect2f& b = detections[i].box;
-    const double x1 = b.x * sx, x2 = (b.x + b.width) * sx, y1 = b.y * sy, y2 = (b.y + b.height) * sy;
-    const float* row_logits = logits.ptr<float>(static_cast<int>(i));
-    for (int r = 0; r < mh; ++r) {
-      float* p = prob.ptr<float>(r);
-      const bool row_in = r >= y1 && r < y2;
-      for (int c = 0; c < mw; ++c)
-        p[c] = (row_in && c >= x1 && c < x2) ? 1.f / (1.f + std::exp(-row_logits[r * mw + c])) : 0.f;
-    }
-    cv::resize(prob, upsampled, box.input, 0, 0, cv::INTER_LINEAR);
+  const cv::Rect cells(0, 0, mw, mh);
+  for (const Detection& d : detections) {
+    require(static_cast<int>(d.coeffs.size()) == nm, "FastSAM: detection has {} coefficients, {} prototypes",
+            d.coeffs.size(), nm);
+    // ultralytics crop_mask: keep cells whose index lies in [x1, x2) x [y1, y2), box in cells.
+    const double x1 = d.box.x / f, x2 = (d.box.x + d.box.width) / f;
+    const double y1 = d.box.y / f, y2 = (d.box.y + d.box.height) / f;
+    const cv::Rect crop = cv::Rect(cv::Point(static_cast<int>(std::ceil(x1)), static_cast<int>(std::ceil(y1))),
+                                   cv::Point(static_cast<int>(std::ceil(x2)), static_cast<int>(std::ceil(y2)))) &
+                          cells;
+    if (crop.empty()) continue;
+    // Everything outside the crop is 0, so only a window with a zero margin of one cell is
+    // upsampled: bilinear at a whole factor gives there what the full-size resize gives.
+    const cv::Rect window = cv::Rect(crop.x - 1, crop.y - 1, crop.width + 2, crop.height + 2) & cells;
+    cv::Mat prob(window.size(), CV_32F, cv::Scalar(0));
+    for (int r = crop.y; r < crop.br().y; ++r)
+      for (int c = crop.x; c < crop.br().x; ++c) {
+        const std::size_t at = static_cast<std::size_t>(r) * mw + c;
+        float logit = 0;
+        for (int k = 0; k < nm; ++k) logit += d.coeffs[k] * proto[k * plane + at];
+        prob.at<float>(r - window.y, c - window.x) = 1.f / (1.f + std::exp(-logit));
+      }
+    cv::Mat up, binary;
+    cv::resize(prob, up, {window.width * f, window.height * f}, 0, 0, cv::INTER_LINEAR);
+    const cv::Rect up_rect(window.x * f, window.y * f, window.width * f, window.height * f);
+    cv::Mat full(image, CV_8UC1, cv::Scalar(0));
     if (config.reference_padding) {
       // Quirk: threshold at the input size, then nearest resize of the padded array.
-      binary = upsampled > config.mask_threshold;
-      cv::resize(binary, binary, image, 0, 0, cv::INTER_NEAREST_EXACT);
+      cv::Mat input_mask(box.input, CV_8UC1, cv::Scalar(0));
+      input_mask(up_rect).setTo(255, up > config.mask_threshold);
+      cv::resize(input_mask, full, image, 0, 0, cv::INTER_NEAREST_EXACT);
     } else {
-      cv::resize(upsampled(unpadded), at_image, image, 0, 0, cv::INTER_LINEAR);
-      binary = at_image > config.mask_threshold;
+      // Resize of the unpadded region to the image (half-pixel centres as cv::resize),
+      // evaluated only where the window lands; edges replicate as a ROI resize does.
+      const cv::Rect src = up_rect & unpadded;
+      if (src.empty()) continue;
+      const double sx = static_cast<double>(box.resized.width) / image.width;
+      const double sy = static_cast<double>(box.resized.height) / image.height;
+      auto dstOf = [](double v, double s) { return (v + 0.5) / s - 0.5; };  // inverse of src = (dst+.5)s-.5
+      const int c0 = std::max(0, static_cast<int>(std::floor(dstOf(src.x - box.left, sx))) - 1);
+      const int c1 = std::min(image.width, static_cast<int>(std::ceil(dstOf(src.br().x - box.left, sx))) + 2);
+      const int r0 = std::max(0, static_cast<int>(std::floor(dstOf(src.y - box.top, sy))) - 1);
+      const int r1 = std::min(image.height, static_cast<int>(std::ceil(dstOf(src.br().y - box.top, sy))) + 2);
+      if (c0 >= c1 || r0 >= r1) continue;
+      const cv::Matx23d src_from_dst(sx, 0, (c0 + 0.5) * sx - 0.5 + box.left - src.x,  //
+                                     0, sy, (r0 + 0.5) * sy - 0.5 + box.top - src.y);
+      cv::Mat at_image;
+      cv::warpAffine(up(src - up_rect.tl()), at_image, src_from_dst, {c1 - c0, r1 - r0},
+                     cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_REPLICATE);
+      full(cv::Rect(c0, r0, c1 - c0, r1 - r0)).setTo(255, at_image > config.mask_threshold);
     }
-    Segment s = segmentFromMask(binary);
-    if (s.area > 0) segs.items.push_back(std::move(s));
+    Segment seg = segmentFromMask(full);
+    if (seg.area > 0) segs.items.push_back(std::move(seg));
   }
   sortByAreaDescending(segs);
   return segs;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.hpp"
@@ -117,6 +118,49 @@ TEST(FastSamSegmenter, DecodeKeepsClassesApartInNms) {
   EXPECT_EQ(d[1].class_id, 1);
   EXPECT_FLOAT_EQ(d[0].box.x, 40.f);
   EXPECT_EQ(decodeDetections(out, 32, 0.5, 0.7, 1).size(), 1u);
+}
+
+// The obvious full-size pipeline (ultralytics process_mask + un-letterbox), as an oracle
+// for assembleSegments, which only evaluates a window around each box.
+cv::Mat fullSizeMask(const Detection& d, const cv::Mat& protos, const Letterbox& box, cv::Size image) {
+  const int mh = protos.size[2], mw = protos.size[3];
+  cv::Mat prob(mh, mw, CV_32F, cv::Scalar(0));
+  for (int r = 0; r < mh; ++r)
+    for (int c = 0; c < mw; ++c) {
+      const double x = c * 4.0, y = r * 4.0;  // crop test in input pixels (cell index * 4)
+      if (x < d.box.x || x >= d.box.x + d.box.width || y < d.box.y || y >= d.box.y + d.box.height) continue;
+      float logit = 0;
+      for (int k = 0; k < 32; ++k) logit += d.coeffs[k] * protos.ptr<float>(0, k)[r * mw + c];
+      prob.at<float>(r, c) = 1.f / (1.f + std::exp(-logit));
+    }
+  cv::Mat up, at_image;
+  cv::resize(prob, up, box.input, 0, 0, cv::INTER_LINEAR);
+  cv::resize(up(cv::Rect(cv::Point(box.left, box.top), box.resized)), at_image, image, 0, 0, cv::INTER_LINEAR);
+  return at_image > 0.5;
+}
+
+TEST(FastSamSegmenter, WindowedAssemblyMatchesFullSizeResize) {
+  cv::RNG rng(11);
+  cv::Mat protos({1, 32, 96, 120}, CV_32F);
+  rng.fill(protos, cv::RNG::NORMAL, 0, 1);
+  const Letterbox box = letterboxGeometry({320, 240}, 480, false);
+  int compared = 0, differing = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    Detection d;
+    const float x = rng.uniform(-20.f, 460.f), y = rng.uniform(-20.f, 360.f);
+    d.box = cv::Rect2f(x, y, rng.uniform(5.f, 200.f), rng.uniform(5.f, 200.f));
+    d.coeffs.resize(32);
+    for (auto& c : d.coeffs) c = static_cast<float>(rng.gaussian(0.5));
+    const Segments s = assembleSegments({d}, protos, box, {320, 240}, FastSamConfig{});
+    const cv::Mat expected = fullSizeMask(d, protos, box, {320, 240});
+    const cv::Mat got = s.empty() ? cv::Mat(240, 320, CV_8UC1, cv::Scalar(0)) : s.fullMask(0);
+    compared += cv::countNonZero(expected);
+    differing += cv::countNonZero(got != expected);
+  }
+  ASSERT_GT(compared, 10000);
+  // warpAffine and resize round their fixed-point weights differently: allow pixels whose
+  // probability is within a rounding step of 0.5, nothing more (0 of 37583 with OpenCV 4.6).
+  EXPECT_LE(differing, compared / 1000) << differing << " of " << compared;
 }
 
 TEST(FastSamSegmenter, BadModelsNameTheFileAndTheMismatch) {
