@@ -14,6 +14,8 @@ Their weights are chosen so the tests know the answer:
                         CLIP embeds them
   superpoint.onnx       image [1,1,H,W] -> scores [1,65,H/8,W/8] (logit k = 20 * pixel k of the
                         cell, dustbin 10), descriptors [1,256,H/8,W/8] (random 8x8 conv)
+  broadcast.onnx        x [1,5,8] -> y = relu(x) * [0..7] + 1, constants of shape [8]: OpenCV 4.6
+                        cannot run it until tools/prepare_onnx_opencv46.py pre-broadcasts them
   lightglue.onnx        kpts0 [1,N,2], kpts1 [1,M,2], desc0 [1,N,256], desc1 [1,M,256]
                         -> scores [1,N,M] = 10 * (desc0 . desc1^T - 1)
 
@@ -174,6 +176,15 @@ def lightglue(path):
     _save(graph, path)
 
 
+def broadcast(path):
+    inits = [_const("w", np.arange(8)), _const("b", np.ones(8))]
+    nodes = [helper.make_node("Relu", ["x"], ["r"]), helper.make_node("Mul", ["r", "w"], ["m"]),
+             helper.make_node("Add", ["m", "b"], ["y"])]
+    graph = helper.make_graph(nodes, "broadcast", [helper.make_tensor_value_info("x", TensorProto.FLOAT, [1, 5, 8])],
+                              [helper.make_tensor_value_info("y", TensorProto.FLOAT, [1, 5, 8])], inits)
+    _save(graph, path)
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit("usage: make_test_models.py OUT_DIR")
@@ -186,6 +197,7 @@ def main():
     clip(os.path.join(out, "clip_image.onnx"), os.path.join(out, "clip_text.npy"))
     superpoint(os.path.join(out, "superpoint.onnx"))
     lightglue(os.path.join(out, "lightglue.onnx"))
+    broadcast(os.path.join(out, "broadcast.onnx"))
 
 
 if __name__ == "__main__":
