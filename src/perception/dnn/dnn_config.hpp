@@ -13,7 +13,7 @@ struct FastSamConfig {
   std::string model = "models/fastsam_s.onnx";  // ONNX export (opset 12, constant-folded)
   int imgsz = 480;                 // long side of the letterboxed net input (reference max(H, W, 480))
   bool square = false;             // pad to imgsz x imgsz; false = ultralytics "auto" (pad to a multiple of 32)
-  double confidence = 0.5;         // minimum class score of a detection
+  double confidence = 0.5;         // a detection needs a best class score above this
   double iou = 0.7;                // NMS IoU above which the weaker box is dropped
   int max_detections = 300;        // kept after NMS, best first
   double mask_threshold = 0.5;     // sigmoid(coefficients . prototypes) above this is inside

@@ -101,7 +101,7 @@ std::vector<Detection> decodeDetections(const cv::Mat& output0, int num_masks, d
         score = table.at<float>(4 + c, a);
         best = c;
       }
-    if (!(score >= confidence)) continue;  // also drops NaN
+    if (!(score > confidence)) continue;  // ultralytics keeps scores above conf_thres; drops NaN
     const float cx = table.at<float>(0, a), cy = table.at<float>(1, a);
     const float w = table.at<float>(2, a), h = table.at<float>(3, a);
     if (!(std::isfinite(cx) && std::isfinite(cy) && w > 0 && h > 0 && std::isfinite(w) && std::isfinite(h))) continue;

@@ -3,7 +3,7 @@
 //   images  [1,3,H,W]  RGB / 255, letterboxed (pad value 114), H, W multiples of 32
 //   output0 [1,4+nc+32,A]  per anchor: box cx, cy, w, h (input pixels), nc class scores, 32 mask coefficients
 //   output1 [1,32,H/4,W/4] mask prototypes
-// Post-processing (spec §4.1–4.2): score >= confidence, class-aware NMS, mask =
+// Post-processing (spec §4.1–4.2): score > confidence, class-aware NMS, mask =
 // sigmoid(coefficients . prototypes) cropped to the box, bilinear upsampling to the net
 // input, letterbox removed, > mask_threshold, segments at the image size area-descending.
 //
@@ -41,7 +41,7 @@ struct Detection {
   std::vector<float> coeffs; // mask coefficients, one per prototype
 };
 
-// Decodes output0 [1, 4+nc+nm, A]: detections with score >= confidence, class-aware NMS
+// Decodes output0 [1, 4+nc+nm, A]: detections with score > confidence, class-aware NMS
 // at `iou`, at most `max_detections`, best first.
 std::vector<Detection> decodeDetections(const cv::Mat& output0, int num_masks, double confidence, double iou,
                                         int max_detections);

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "core/error.hpp"
+#include "test_util.hpp"
 
 namespace tango::test {
 
@@ -21,6 +22,9 @@ inline std::filesystem::path sourceDir() {
 }
 
 // Folder holding the generated models; ADD_FAILURE + empty path if python3-onnx fails.
+// CTest runs every test in its own process, so the models are generated once per version
+// of the script (the folder is named after its hash) into a temporary folder that is
+// renamed into place, which also keeps concurrent test processes apart.
 inline std::filesystem::path testModels() {
   static std::once_flag once;
   static std::filesystem::path dir;
@@ -28,15 +32,31 @@ inline std::filesystem::path testModels() {
   std::call_once(once, [] {
     const char* py = std::getenv("TANGO_PYTHON");
     const std::string python = py ? py : "/usr/bin/python3";
-    const auto out = std::filesystem::temp_directory_path() / "tango_tests" /
-                     fmt::format("dnn_models_{}", static_cast<long>(::getpid()));
     const auto script = sourceDir() / "tools" / "make_test_models.py";
-    const std::string cmd = fmt::format("'{}' '{}' '{}'", python, script.string(), out.string());
+    const std::string text = readBytes(script);
+    if (text.empty()) {
+      error = fmt::format("cannot read '{}'", script.string());
+      return;
+    }
+    const auto root = std::filesystem::temp_directory_path() / "tango_tests";
+    const auto final_dir = root / fmt::format("dnn_models_{:016x}", std::hash<std::string>{}(text));
+    if (std::filesystem::exists(final_dir / "DONE")) {
+      dir = final_dir;
+      return;
+    }
+    const auto tmp = root / fmt::format("dnn_models_tmp_{}", static_cast<long>(::getpid()));
+    std::filesystem::remove_all(tmp);
+    const std::string cmd = fmt::format("'{}' '{}' '{}'", python, script.string(), tmp.string());
     const int rc = std::system(cmd.c_str());
-    if (rc != 0)
+    if (rc != 0) {
       error = fmt::format("'{}' failed (exit {}): the dnn tests need python3-onnx (scripts/install-deps.sh)", cmd, rc);
-    else
-      dir = out;
+      return;
+    }
+    writeBytes(tmp / "DONE", "ok");
+    std::error_code ec;
+    std::filesystem::rename(tmp, final_dir, ec);  // fails if another process got there first
+    if (ec) std::filesystem::remove_all(tmp, ec);
+    dir = final_dir;
   });
   if (!error.empty()) ADD_FAILURE() << error;
   return dir;
