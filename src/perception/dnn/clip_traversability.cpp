@@ -31,7 +31,9 @@ class ClipTraversability final : public Traversability {
             "CLIP text embeddings '{}': {} rows, but perception.dnn.clip.labels lists {} labels (one row each)",
             config.text_embeddings, text_.rows, config.labels.size());
     normalizeRows(text_);
-    const cv::Mat e = embed({cv::Mat(kClipSize, kClipSize, CV_8UC3, cv::Scalar::all(0))});
+    // A full batch, so a fixed-batch export with batch_size > 1 fails here, not mid-run.
+    const cv::Mat blank(kClipSize, kClipSize, CV_8UC3, cv::Scalar::all(0));
+    const cv::Mat e = embed(std::vector<cv::Mat>(config.batch_size, blank));
     require(e.cols == text_.cols, "{}: image embeddings have {} dims, text embeddings '{}' have {}",
             model_.describe(), e.cols, config.text_embeddings, text_.cols);
   }
