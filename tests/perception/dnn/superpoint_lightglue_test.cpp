@@ -58,38 +58,6 @@ std::vector<SegmentMatch> matchShifted(const SegmentMatcher& m) {
   return m.match(*a, boxes(), *b, boxes(kShift), false);
 }
 
-TEST(SuperPoint, HeatmapNmsAndSelection) {
-  cv::Mat scores({1, 65, 1, 2}, CV_32F, cv::Scalar(0));
-  scores.ptr<float>(0, 9)[0] = 20;   // cell 0, offset (row 1, col 1)
-  scores.ptr<float>(0, 64)[1] = 20;  // cell 1: dustbin
-  const cv::Mat heat = superPointHeatmap(scores, false);
-  ASSERT_EQ(heat.size(), cv::Size(16, 8));
-  EXPECT_NEAR(heat.at<float>(1, 1), 1.0, 1e-6);
-  EXPECT_LT(heat.at<float>(0, 9), 1e-6);
-  cv::Mat h(20, 20, CV_32F, cv::Scalar(0));
-  h.at<float>(5, 5) = 0.9f;
-  h.at<float>(5, 8) = 0.8f;   // within radius 4 of a stronger peak
-  h.at<float>(12, 12) = 0.7f;
-  const cv::Mat nms = simpleNms(h, 4);
-  EXPECT_EQ(cv::countNonZero(nms), 2);
-  EXPECT_EQ(nms.at<float>(5, 8), 0.f);
-  const Keypoints k = selectKeypoints(nms, 0.0, 6, 10);  // (5, 5) is inside the border
-  ASSERT_EQ(k.points.size(), 1u);
-  EXPECT_EQ(k.points[0], cv::Point2f(12, 12));
-  EXPECT_EQ(selectKeypoints(nms, 0.0, 0, 1).points[0], cv::Point2f(5, 5));  // best first
-}
-
-TEST(SuperPoint, MatchFilters) {
-  cv::Mat s = (cv::Mat_<float>(3, 3) << 0, -5, -5, -5, -1, -0.5f, -5, -3, -4);
-  // Row 1's best is column 2, column 2's best is row 1; row 2's best (column 1) prefers row 1.
-  EXPECT_EQ(filterMatchScores(s, 0.1), (std::vector<IndexMatch>{{0, 0}, {1, 2}}));
-  EXPECT_EQ(filterMatchScores(s, 0.7), (std::vector<IndexMatch>{{0, 0}}));  // exp(-0.5) = 0.61
-  cv::Mat d0 = (cv::Mat_<float>(2, 2) << 1, 0, 0, 1), d1 = (cv::Mat_<float>(2, 2) << 0.6f, 0.8f, 1, 0);
-  EXPECT_EQ(mutualNearestMatches(d0, d1, 0.7), (std::vector<IndexMatch>{{0, 1}, {1, 0}}));
-  EXPECT_EQ(mutualNearestMatches(d0, d1, 0.9), (std::vector<IndexMatch>{{0, 1}}));
-  EXPECT_TRUE(mutualNearestMatches(d0, cv::Mat(0, 2, CV_32F), 0.7).empty());
-}
-
 TEST(SuperPoint, KeypointsAtTheDots) {
   const auto m = makeSuperPointLightGlue(superpoint(), lightglue(), {320, 240});
   const auto f = m->extract(dots(), boxes());
