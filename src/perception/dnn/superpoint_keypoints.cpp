@@ -108,6 +108,15 @@ cv::Mat sampleDescriptors(const cv::Mat& descriptors, const std::vector<cv::Poin
   return out;
 }
 
+std::vector<cv::Point2f> normalizeKeypoints(const std::vector<cv::Point2f>& points, cv::Size image) {
+  require(image.width > 0 && image.height > 0, "normalizeKeypoints: image {}x{} is empty", image.width, image.height);
+  const float scale = std::max(image.width, image.height) / 2.f;
+  std::vector<cv::Point2f> out;
+  out.reserve(points.size());
+  for (const auto& p : points) out.emplace_back((p.x - image.width / 2.f) / scale, (p.y - image.height / 2.f) / scale);
+  return out;
+}
+
 std::vector<IndexMatch> filterMatchScores(const cv::Mat& scores, double threshold) {
   require(scores.dims == 2 && scores.type() == CV_32F, "filterMatchScores: expected a CV_32F matrix");
   const int n0 = scores.rows, n1 = scores.cols;

@@ -34,7 +34,11 @@ class SuperPointLightGlue final : public SegmentMatcher {
       // Four dummy keypoints (or the export's fixed count) check the matcher's signature.
       SuperPointFeatures dummy;
       dummy.net_size = features.net_size;
-      for (int i = 0; i < 4; ++i) dummy.net.points.emplace_back(10.f * i, 5.f * i);
+      dummy.image_size = image_size;
+      for (int i = 0; i < 4; ++i) {
+        dummy.net.points.emplace_back(10.f * i, 5.f * i);
+        dummy.keypoints.emplace_back(10.f * i, 5.f * i);
+      }
       dummy.descriptors = cv::Mat(4, features.descriptors.cols, CV_32F, cv::Scalar(0.0625));
       lightGlueMatches(dummy, dummy);
     }
@@ -59,6 +63,7 @@ class SuperPointLightGlue final : public SegmentMatcher {
     superpoint_.requireShape(1, out[1], {1, -1, hc, wc});
     auto f = std::make_shared<SuperPointFeatures>();
     f->net_size = net;
+    f->image_size = obs.rgb.size();
     const cv::Mat heat = simpleNms(superPointHeatmap(out[0], sp_.scores_softmaxed), sp_.nms_radius);
     f->net = selectKeypoints(heat, sp_.detection_threshold, sp_.remove_borders, sp_.max_keypoints);
     f->descriptors = sampleDescriptors(out[1], f->net.points);
@@ -90,17 +95,17 @@ class SuperPointLightGlue final : public SegmentMatcher {
   }
 
  private:
-  // kpts [1,N,2] normalised as LightGlue's normalize_keypoints, desc [1,N,D]; padded
+  // kpts [1,N,2]: image-pixel keypoints normalised by the image size, as LightGlue's
+  // extract() + normalize_keypoints do; desc [1,N,D]; padded
   // with zeros (or truncated, keypoints are best first) to a fixed-size export's count.
   std::pair<cv::Mat, cv::Mat> lightGlueInputs(const SuperPointFeatures& f, int n) const {
     const int have = static_cast<int>(f.net.points.size()), d = f.descriptors.cols;
     cv::Mat kpts({1, n, 2}, CV_32F, cv::Scalar(0)), desc({1, n, d}, CV_32F, cv::Scalar(0));
-    const float shift_x = f.net_size.width / 2.f, shift_y = f.net_size.height / 2.f;
-    const float scale = std::max(f.net_size.width, f.net_size.height) / 2.f;
+    const std::vector<cv::Point2f> normalized = normalizeKeypoints(f.keypoints, f.image_size);
     for (int i = 0; i < std::min(n, have); ++i) {
       float* k = kpts.ptr<float>(0, i);
-      k[0] = (f.net.points[i].x - shift_x) / scale;
-      k[1] = (f.net.points[i].y - shift_y) / scale;
+      k[0] = normalized[i].x;
+      k[1] = normalized[i].y;
       f.descriptors.row(i).copyTo(cv::Mat(1, d, CV_32F, desc.ptr<float>(0, i)));
     }
     return {kpts, desc};

@@ -5,7 +5,8 @@
 //     -> scores [1,65,H/8,W/8] (cell logits incl. dustbin), descriptors [1,256,H/8,W/8]
 //     C++: softmax, pixel shuffle, NMS (radius 4), threshold, border removal, top-k,
 //     bilinear descriptor sampling, L2 normalisation (as LightGlue's superpoint.py).
-//   LightGlue: kpts0 [1,N,2], kpts1 [1,M,2] normalised (k - wh/2) / (max(w,h)/2),
+//   LightGlue: kpts0 [1,N,2], kpts1 [1,M,2] image-pixel keypoints normalised
+//     (k - wh/2) / (max(w,h)/2) with the image size wh (as LightGlue's extract()),
 //     desc0 [1,N,256], desc1 [1,M,256] -> scores [1,N+1,M+1] (with dustbins) or [1,N,M],
 //     log assignment. C++: mutual argmax with exp(score) > filter_threshold.
 //   Without a LightGlue model (lightglue.model = ""): mutual nearest neighbours of the
@@ -39,6 +40,9 @@ Keypoints selectKeypoints(const cv::Mat& heat, double threshold, int border, int
 // grid_sample with align_corners, zero padding), rows L2-normalised: N x D CV_32F.
 cv::Mat sampleDescriptors(const cv::Mat& descriptors, const std::vector<cv::Point2f>& points);
 
+// LightGlue's normalize_keypoints: (k - wh/2) / (max(w, h) / 2).
+std::vector<cv::Point2f> normalizeKeypoints(const std::vector<cv::Point2f>& points, cv::Size image);
+
 using IndexMatch = std::pair<int, int>;  // (index in image 0, index in image 1)
 // Mutual nearest neighbours of unit descriptor rows with cosine >= min_similarity.
 std::vector<IndexMatch> mutualNearestMatches(const cv::Mat& desc0, const cv::Mat& desc1, double min_similarity);
@@ -53,6 +57,7 @@ class SuperPointFeatures final : public FrameFeatures {
   Keypoints net;                       // net-input pixels, scores
   cv::Mat descriptors;                 // keypoints x D, unit rows
   cv::Size net_size;                   // SuperPoint input size
+  cv::Size image_size;                 // image the keypoints are in
 };
 
 // Loads SuperPoint and, unless lightglue.model is empty, LightGlue; checks both with a

@@ -41,6 +41,14 @@ TEST(SuperPoint, MatchFilters) {
   EXPECT_TRUE(mutualNearestMatches(d0, cv::Mat(0, 2, CV_32F), 0.7).empty());
 }
 
+TEST(SuperPoint, KeypointNormalisationAsLightGlue) {
+  const auto n = normalizeKeypoints({{0, 0}, {320, 240}, {160, 120}}, {320, 240});
+  EXPECT_EQ(n[0], cv::Point2f(-1.f, -0.75f));  // the long side spans [-1, 1]
+  EXPECT_EQ(n[1], cv::Point2f(1.f, 0.75f));
+  EXPECT_EQ(n[2], cv::Point2f(0.f, 0.f));
+  EXPECT_THROW(normalizeKeypoints({}, {0, 10}), Error);
+}
+
 TEST(SuperPoint, DescriptorSamplingIsBilinearAndUnitLength) {
   // 2 channels on a 2x2 coarse grid (16x16 pixels): channel 0 = 1 everywhere, channel 1
   // = coarse column index. superpoint.py maps pixel x to coarse (x - 3.5) / 11.5.
