@@ -31,7 +31,7 @@ class SuperPointLightGlue final : public SegmentMatcher {
     const auto f = extract(warm_up, Segments{});
     const auto& features = static_cast<const SuperPointFeatures&>(*f);
     if (lightglue_) {
-      // Four dummy keypoints (or the export's fixed count) check the matcher's signature.
+      // Four dummy keypoints (padded or cut to a fixed-size export) check its signature.
       SuperPointFeatures dummy;
       dummy.net_size = features.net_size;
       dummy.image_size = image_size;
@@ -57,7 +57,7 @@ class SuperPointLightGlue final : public SegmentMatcher {
     else
       cv::resize(gray, resized, net, 0, 0, net.width > obs.rgb.cols ? cv::INTER_LINEAR : cv::INTER_AREA);
     const cv::Mat blob(std::vector<int>{1, 1, net.height, net.width}, CV_32F, resized.data);
-    const std::vector<cv::Mat> out = superpoint_.run({blob.clone()});
+    const std::vector<cv::Mat> out = superpoint_.run({blob});
     const int hc = net.height / kCell, wc = net.width / kCell;
     superpoint_.requireShape(0, out[0], {1, kCell * kCell + 1, hc, wc});
     superpoint_.requireShape(1, out[1], {1, -1, hc, wc});
