@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/camera.hpp"
+#include "perception/classical/classical_config.hpp"
 #include "perception/gt/gt_config.hpp"
 
 namespace tango::sim {
@@ -21,6 +22,7 @@ struct PerceptionConfig {
   std::string depth = "sensor";
   std::string traversability = "gt";
   GtConfig gt;
+  ClassicalConfig classical;
 
   void validate() const;
   template <class V>
@@ -30,6 +32,7 @@ struct PerceptionConfig {
     v("depth", depth, "sensor | dnn");
     v("traversability", traversability, "gt | geometric | dnn");
     v("gt", gt, "simulator ground-truth back-ends");
+    v("classical", classical, "weight-free back-ends (graph segmentation, SIFT/ORB, ground plane)");
   }
 };
 

@@ -1,5 +1,8 @@
 // The one place that knows every back-end: adding one means a branch here.
 #include "core/error.hpp"
+#include "perception/classical/feature_matcher.hpp"
+#include "perception/classical/geometric_traversability.hpp"
+#include "perception/classical/graph_segmenter.hpp"
 #include "perception/depth_source.hpp"
 #include "perception/gt/gt_backends.hpp"
 #include "perception/perception_config.hpp"
@@ -23,6 +26,7 @@ void PerceptionConfig::validate() const {
   oneOf("depth", depth, {"sensor", "dnn"});
   oneOf("traversability", traversability, {"gt", "geometric", "dnn"});
   gt.validate();
+  classical.validate();
 }
 
 PerceptionConfig perceptionPreset(const std::string& name) {
@@ -48,12 +52,14 @@ PerceptionConfig perceptionPreset(const std::string& name) {
 std::unique_ptr<Segmenter> makeSegmenter(const PerceptionConfig& config, const PerceptionContext& context) {
   config.validate();
   if (config.segmenter == "gt") return makeGtSegmenter(config.gt, context);
+  if (config.segmenter == "classical") return makeGraphSegmenter(config.classical.segmenter);
   fail("perception.segmenter = '{}': back-end not built into this tango", config.segmenter);
 }
 
 std::unique_ptr<SegmentMatcher> makeSegmentMatcher(const PerceptionConfig& config, const PerceptionContext& context) {
   config.validate();
   if (config.matcher == "gt") return makeGtSegmentMatcher();
+  if (config.matcher == "classical") return makeFeatureMatcher(config.classical.matcher);
   fail("perception.matcher = '{}': back-end not built into this tango", config.matcher);
 }
 
@@ -66,6 +72,8 @@ std::unique_ptr<DepthSource> makeDepthSource(const PerceptionConfig& config, con
 std::unique_ptr<Traversability> makeTraversability(const PerceptionConfig& config, const PerceptionContext& context) {
   config.validate();
   if (config.traversability == "gt") return makeGtTraversability(context);
+  if (config.traversability == "geometric")
+    return makeGeometricTraversability(config.classical.traversability, context.camera);
   fail("perception.traversability = '{}': back-end not built into this tango", config.traversability);
 }
 

@@ -1,0 +1,93 @@
+#pragma once
+// Settings of the classical perception back-ends: they need no learned weights
+// (Felzenszwalb graph segmentation, SIFT/ORB matching, ground-plane traversability).
+#include <cstdint>
+#include <string>
+
+namespace tango::perception {
+
+struct GraphSegmenterConfig {
+  double sigma = 0.8;                // Gaussian pre-blur inside the graph segmentation, pixels
+  double k = 400.0;                  // Felzenszwalb scale: larger gives larger regions (Lab units)
+  int graph_min_size_px = 40;        // components below this merge inside the graph segmentation
+  double min_area_fraction = 0.004;  // regions below this fraction of the image merge into neighbours
+  double merge_lab_distance = 6.0;   // adjacent regions whose mean Lab colours are closer merge (0 = off)
+  int max_segments = 48;             // keep only the largest N regions
+  void validate() const;
+  template <class V>
+  void visit(V&& v) {
+    v("sigma", sigma, "Gaussian pre-blur, pixels");
+    v("k", k, "Felzenszwalb scale (larger = larger regions)");
+    v("graph_min_size_px", graph_min_size_px, "smallest component inside the graph segmentation, pixels");
+    v("min_area_fraction", min_area_fraction, "smaller regions merge into their most similar neighbour");
+    v("merge_lab_distance", merge_lab_distance, "merge adjacent regions with closer mean Lab colour (0 = off)");
+    v("max_segments", max_segments, "keep the largest N regions");
+  }
+};
+
+struct FeatureMatcherConfig {
+  std::string feature = "sift";   // sift | orb
+  int max_keypoints = 1000;       // strongest keypoints kept per frame
+  double sift_contrast_threshold = 0.02;  // SIFT DoG contrast threshold (OpenCV default 0.04: too few at 320×240)
+  int orb_fast_threshold = 10;    // ORB FAST threshold, grey levels (OpenCV default 20)
+  double ratio = 0.8;             // Lowe ratio: best / second-best descriptor distance below this
+  double ransac_threshold_px = 2.0;  // epipolar distance of a fundamental-matrix inlier, pixels
+  double ransac_confidence = 0.999;  // RANSAC confidence
+  int min_inliers = 15;           // fewer geometric inliers: the frames do not match (no correspondences)
+  double min_inlier_ratio = 0.25;  // fewer inliers per mutual match: the frames do not match (chance fits)
+  int min_votes = 2;              // a segment match needs this many shared inlier matches
+  void validate() const;
+  template <class V>
+  void visit(V&& v) {
+    v("feature", feature, "sift | orb");
+    v("max_keypoints", max_keypoints, "strongest keypoints kept per frame");
+    v("sift_contrast_threshold", sift_contrast_threshold, "SIFT DoG contrast threshold");
+    v("orb_fast_threshold", orb_fast_threshold, "ORB FAST corner threshold, grey levels");
+    v("ratio", ratio, "Lowe ratio test threshold");
+    v("ransac_threshold_px", ransac_threshold_px, "fundamental-matrix RANSAC inlier distance, pixels");
+    v("ransac_confidence", ransac_confidence, "RANSAC confidence");
+    v("min_inliers", min_inliers, "fewer geometric inliers: no correspondences");
+    v("min_inlier_ratio", min_inlier_ratio, "smallest inlier fraction of the mutual matches");
+    v("min_votes", min_votes, "shared inlier matches a segment match needs");
+  }
+};
+
+struct GeometricTraversabilityConfig {
+  double camera_pitch_deg = 0.0;   // camera pitched down by this angle (0 = optical axis horizontal)
+  double tolerance_m = 0.05;       // a point within this distance of the ground plane is floor
+  double max_range_m = 10.0;       // farther points are not judged floor (depth noise grows)
+  bool refine_plane = true;        // RANSAC-fit the plane to near-floor points, starting from the prior
+  double refine_max_tilt_deg = 10.0;  // a fitted plane tilted more than this from the prior is rejected
+  double refine_max_shift_m = 0.1;    // ... or offset more than this along the normal
+  int ransac_iterations = 64;      // plane hypotheses tried
+  std::uint64_t seed = 1;          // RANSAC sampling seed (deterministic results)
+  double segment_majority = 0.5;   // a segment is floor iff more than this fraction of its pixels is (0 = per pixel)
+  void validate() const;
+  template <class V>
+  void visit(V&& v) {
+    v("camera_pitch_deg", camera_pitch_deg, "camera pitch down from horizontal, degrees");
+    v("tolerance_m", tolerance_m, "distance to the ground plane still counted as floor, metres");
+    v("max_range_m", max_range_m, "points farther than this are not floor, metres");
+    v("refine_plane", refine_plane, "refine the ground plane by RANSAC around the prior");
+    v("refine_max_tilt_deg", refine_max_tilt_deg, "largest accepted tilt of the refined plane, degrees");
+    v("refine_max_shift_m", refine_max_shift_m, "largest accepted offset of the refined plane, metres");
+    v("ransac_iterations", ransac_iterations, "plane hypotheses tried");
+    v("seed", seed, "RANSAC sampling seed");
+    v("segment_majority", segment_majority, "segment is floor above this floor fraction (0 = per pixel)");
+  }
+};
+
+struct ClassicalConfig {
+  GraphSegmenterConfig segmenter;
+  FeatureMatcherConfig matcher;
+  GeometricTraversabilityConfig traversability;
+  void validate() const;
+  template <class V>
+  void visit(V&& v) {
+    v("segmenter", segmenter, "graph-based segmentation");
+    v("matcher", matcher, "keypoint matching and segment voting");
+    v("traversability", traversability, "ground plane from depth and camera height");
+  }
+};
+
+}  // namespace tango::perception
