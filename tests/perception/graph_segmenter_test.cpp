@@ -105,6 +105,23 @@ TEST(GraphSegmenter, MergeRegionsJoinsSmallIntoMostSimilarNeighbour) {
   EXPECT_EQ(merged.at<int>(0, 0), 0);  // relabelled by area: 5 columns before 4
 }
 
+TEST(GraphSegmenter, MergeRegionsJoinsThinStrips) {
+  // A 2-px strip (mean width 2·area/perimeter ≈ 1.9 px) between two 20-px columns is large
+  // enough by area but thinner than 4 px: the blurred edge between two regions, not an object.
+  cv::Mat labels(40, 42, CV_32SC1, cv::Scalar(0)), lab(40, 42, CV_32FC3, cv::Scalar(10, 0, 0));
+  labels.colRange(20, 22).setTo(1);
+  lab.colRange(20, 22).setTo(cv::Scalar(50, 0, 0));
+  labels.colRange(22, 42).setTo(2);
+  lab.colRange(22, 42).setTo(cv::Scalar(80, 0, 0));
+  double hi = 0;
+  cv::minMaxLoc(mergeRegions(labels, lab, 0.0, 1, 0.0), nullptr, &hi);
+  EXPECT_EQ(hi, 2.0);  // kept without a thickness limit
+  const cv::Mat merged = mergeRegions(labels, lab, 0.0, 1, 4.0);
+  cv::minMaxLoc(merged, nullptr, &hi);
+  EXPECT_EQ(hi, 1.0);
+  EXPECT_EQ(merged.at<int>(0, 20), merged.at<int>(0, 41));  // closer in colour to the bright side
+}
+
 TEST(GraphSegmenter, RejectsBadInput) {
   auto seg = makeGraphSegmenter({});
   EXPECT_THROW(seg->segment(Observation{}), Error);

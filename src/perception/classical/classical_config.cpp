@@ -18,6 +18,8 @@ void GraphSegmenterConfig::validate() const {
   require(graph_min_size_px >= 1, "{}.graph_min_size_px = {}: expected >= 1", s, graph_min_size_px);
   require(finite(min_area_fraction) && min_area_fraction >= 0.0 && min_area_fraction < 1.0,
           "{}.min_area_fraction = {}: expected in [0, 1)", s, min_area_fraction);
+  require(finite(min_thickness_px) && min_thickness_px >= 0.0, "{}.min_thickness_px = {}: expected >= 0", s,
+          min_thickness_px);
   require(finite(merge_lab_distance) && merge_lab_distance >= 0.0, "{}.merge_lab_distance = {}: expected >= 0", s,
           merge_lab_distance);
   require(max_segments >= 1 && max_segments <= 10000, "{}.max_segments = {}: expected in [1, 10000]", s,

@@ -8,9 +8,10 @@ namespace tango::perception {
 
 struct GraphSegmenterConfig {
   double sigma = 0.8;                // Gaussian pre-blur inside the graph segmentation, pixels
-  double k = 400.0;                  // Felzenszwalb scale: larger gives larger regions (Lab units)
+  double k = 300.0;                  // Felzenszwalb scale: larger gives larger regions (Lab units)
   int graph_min_size_px = 40;        // components below this merge inside the graph segmentation
-  double min_area_fraction = 0.004;  // regions below this fraction of the image merge into neighbours
+  double min_area_fraction = 0.002;  // regions below this fraction of the image merge into neighbours
+  double min_thickness_px = 4.0;     // thinner regions (mean width 2·area/perimeter) merge into neighbours
   double merge_lab_distance = 6.0;   // adjacent regions whose mean Lab colours are closer merge (0 = off)
   int max_segments = 48;             // keep only the largest N regions
   void validate() const;
@@ -20,6 +21,7 @@ struct GraphSegmenterConfig {
     v("k", k, "Felzenszwalb scale (larger = larger regions)");
     v("graph_min_size_px", graph_min_size_px, "smallest component inside the graph segmentation, pixels");
     v("min_area_fraction", min_area_fraction, "smaller regions merge into their most similar neighbour");
+    v("min_thickness_px", min_thickness_px, "thinner regions (edge strips) merge into neighbours, pixels");
     v("merge_lab_distance", merge_lab_distance, "merge adjacent regions with closer mean Lab colour (0 = off)");
     v("max_segments", max_segments, "keep the largest N regions");
   }
@@ -28,14 +30,14 @@ struct GraphSegmenterConfig {
 struct FeatureMatcherConfig {
   std::string feature = "sift";   // sift | orb
   int max_keypoints = 1000;       // strongest keypoints kept per frame
-  double sift_contrast_threshold = 0.02;  // SIFT DoG contrast threshold (OpenCV default 0.04: too few at 320×240)
+  double sift_contrast_threshold = 0.01;  // SIFT DoG contrast threshold (OpenCV default 0.04: too few at 320×240)
   int orb_fast_threshold = 10;    // ORB FAST threshold, grey levels (OpenCV default 20)
   double ratio = 0.8;             // Lowe ratio: best / second-best descriptor distance below this
   double ransac_threshold_px = 2.0;  // epipolar distance of a fundamental-matrix inlier, pixels
   double ransac_confidence = 0.999;  // RANSAC confidence
   int min_inliers = 15;           // fewer geometric inliers: the frames do not match (no correspondences)
   double min_inlier_ratio = 0.25;  // fewer inliers per mutual match: the frames do not match (chance fits)
-  int min_votes = 2;              // a segment match needs this many shared inlier matches
+  int min_votes = 1;              // a segment match needs this many shared inlier matches (1 = spec §6.2)
   void validate() const;
   template <class V>
   void visit(V&& v) {

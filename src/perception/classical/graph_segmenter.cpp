@@ -16,7 +16,8 @@ namespace {
 // Region adjacency graph with union-find; merged regions keep summed statistics.
 class RegionGraph {
  public:
-  RegionGraph(const cv::Mat& labels, const cv::Mat& lab, int n) : parent_(n), area_(n, 0), sum_(n), adj_(n) {
+  RegionGraph(const cv::Mat& labels, const cv::Mat& lab, int n)
+      : parent_(n), area_(n, 0), perimeter_(n, 0), sum_(n), adj_(n) {
     std::iota(parent_.begin(), parent_.end(), 0);
     for (auto& s : sum_) s = cv::Vec3d(0, 0, 0);
     for (int r = 0; r < labels.rows; ++r) {
@@ -27,6 +28,7 @@ class RegionGraph {
         const int a = row[c];
         ++area_[a];
         sum_[a] += cv::Vec3d(colour[c]);
+        perimeter_[a] += (r == 0) + (r + 1 == labels.rows) + (c == 0) + (c + 1 == labels.cols);
         if (c + 1 < labels.cols && row[c + 1] != a) link(a, row[c + 1]);
         if (below && below[c] != a) link(a, below[c]);
       }
@@ -39,6 +41,8 @@ class RegionGraph {
     return a;
   }
   int area(int a) const { return area_[a]; }
+  // Mean width of a region, pixels: 2·area / perimeter (a w-wide strip gives about w).
+  double thickness(int a) const { return 2.0 * area_[a] / std::max(1, perimeter_[a]); }
   int alive() const { return alive_; }
   const std::unordered_map<int, int>& neighbours(int a) const { return adj_[a]; }
 
@@ -51,6 +55,8 @@ class RegionGraph {
   int merge(int a, int b) {
     if (adj_[a].size() < adj_[b].size()) std::swap(a, b);
     parent_[b] = a;
+    const auto shared = adj_[a].find(b);
+    perimeter_[a] += perimeter_[b] - 2 * (shared == adj_[a].end() ? 0 : shared->second);
     area_[a] += area_[b];
     sum_[a] += sum_[b];
     adj_[a].erase(b);
@@ -70,9 +76,12 @@ class RegionGraph {
   void link(int a, int b) {
     ++adj_[a][b];
     ++adj_[b][a];
+    ++perimeter_[a];
+    ++perimeter_[b];
   }
   std::vector<int> parent_;
   std::vector<int> area_;
+  std::vector<int> perimeter_;  // pixel edges on the region's boundary (neighbours and image border)
   std::vector<cv::Vec3d> sum_;
   std::vector<std::unordered_map<int, int>> adj_;
   int alive_ = 0;
@@ -101,12 +110,14 @@ void mergeSimilar(RegionGraph& g, int n, double limit) {
   }
 }
 
-// Smallest region first merges into its most similar neighbour until all reach `min_area`.
-void mergeSmall(RegionGraph& g, int n, int min_area) {
+// Smallest region first merges into its most similar neighbour until all reach `min_area` and
+// `min_thickness` (thin strips are the blurred boundaries between two regions, not objects).
+void mergeSmall(RegionGraph& g, int n, int min_area, double min_thickness) {
   using Item = std::pair<int, int>;  // (area, root)
+  const auto small = [&](int a) { return g.area(a) < min_area || g.thickness(a) < min_thickness; };
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
   for (int a = 0; a < n; ++a)
-    if (g.area(a) < min_area) queue.push({g.area(a), a});
+    if (small(a)) queue.push({g.area(a), a});
   while (!queue.empty()) {
     const auto [area, a] = queue.top();
     queue.pop();
@@ -121,7 +132,7 @@ void mergeSmall(RegionGraph& g, int n, int min_area) {
       }
     }
     const int m = g.merge(a, best);
-    if (g.area(m) < min_area) queue.push({g.area(m), m});
+    if (small(m)) queue.push({g.area(m), m});
   }
 }
 
@@ -139,7 +150,8 @@ class GraphSegmenter final : public Segmenter {
 
 }  // namespace
 
-cv::Mat mergeRegions(const cv::Mat& labels, const cv::Mat& lab, double merge_distance, int min_area_px) {
+cv::Mat mergeRegions(const cv::Mat& labels, const cv::Mat& lab, double merge_distance, int min_area_px,
+                     double min_thickness_px) {
   require(labels.type() == CV_32SC1 && !labels.empty(), "mergeRegions: labels type {}: expected non-empty CV_32SC1",
           labels.type());
   require(lab.type() == CV_32FC3 && lab.size() == labels.size(), "mergeRegions: colours must be CV_32FC3 of {}x{}",
@@ -150,7 +162,7 @@ cv::Mat mergeRegions(const cv::Mat& labels, const cv::Mat& lab, double merge_dis
   const int n = static_cast<int>(hi) + 1;
   RegionGraph g(labels, lab, n);
   if (merge_distance > 0) mergeSimilar(g, n, merge_distance);
-  if (min_area_px > 1) mergeSmall(g, n, min_area_px);
+  if (min_area_px > 1 || min_thickness_px > 0) mergeSmall(g, n, min_area_px, min_thickness_px);
 
   // Relabel roots by descending area (ties by root index: deterministic).
   std::vector<int> roots;
@@ -190,7 +202,7 @@ Segments graphSegment(const cv::Mat& rgb, const GraphSegmenterConfig& config) {
     lab_blur = lab;
   const int image_area = rgb.rows * rgb.cols;
   const int min_area = std::max(1, static_cast<int>(std::ceil(config.min_area_fraction * image_area)));
-  const cv::Mat labels = mergeRegions(fh_labels, lab_blur, config.merge_lab_distance, min_area);
+  const cv::Mat labels = mergeRegions(fh_labels, lab_blur, config.merge_lab_distance, min_area, config.min_thickness_px);
 
   // One pass for boxes, areas and centroids of the kept (largest) labels, one to fill the masks.
   double hi = 0;
@@ -216,7 +228,7 @@ Segments graphSegment(const cv::Mat& rgb, const GraphSegmenterConfig& config) {
   out.width = rgb.cols;
   out.height = rgb.rows;
   for (int l = 0; l < kept; ++l) {
-    if (area[l] < min_area) continue;  // only a region with no neighbour to merge into
+    if (area[l] < min_area) continue;  // only a region with no neighbour to merge into (thin ones are kept)
     Segment s;
     s.bbox = cv::Rect(x0[l], y0[l], x1[l] - x0[l] + 1, y1[l] - y0[l] + 1);
     s.mask = (labels(s.bbox) == l);
