@@ -1,0 +1,86 @@
+// Per-frame latency of the classical perception back-ends at 320×240 on one core:
+// segmentation, feature extraction (SIFT, ORB), matching a pair (mutual ratio test,
+// F-RANSAC, segment votes) and geometric traversability. Inputs are the synthetic
+// scenes of the tests (textured rectangles, a nearby second view, an analytic floor).
+// Run: ./build/bench/bench_classical --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+#include <fmt/format.h>
+
+#include <opencv2/core/utility.hpp>
+
+#include "../tests/perception/classical_fixtures.hpp"
+#include "perception/classical/feature_matcher.hpp"
+#include "perception/classical/geometric_traversability.hpp"
+#include "perception/classical/graph_segmenter.hpp"
+
+namespace tango::perception {
+namespace {
+
+struct Pair {
+  test::SyntheticScene a = test::rectangleScene(1);
+  test::SyntheticScene b = test::warpScene(a, test::nearbyView());
+  Segments sa = graphSegment(a.rgb, {});
+  Segments sb = graphSegment(b.rgb, {});
+};
+const Pair& pair() {
+  static const Pair p;
+  return p;
+}
+
+void BM_GraphSegment(benchmark::State& state) {
+  const auto seg = makeGraphSegmenter({});
+  const Observation obs{pair().a.rgb, {}, {}};
+  for (auto _ : state) benchmark::DoNotOptimize(seg->segment(obs));
+}
+BENCHMARK(BM_GraphSegment)->Unit(benchmark::kMillisecond);
+
+FeatureMatcherConfig featureConfig(int64_t orb) {
+  FeatureMatcherConfig c;
+  c.feature = orb ? "orb" : "sift";
+  return c;
+}
+
+void BM_ExtractFeatures(benchmark::State& state) {
+  const auto matcher = makeFeatureMatcher(featureConfig(state.range(0)));
+  const Observation obs{pair().a.rgb, {}, {}};
+  std::size_t n = 0;
+  for (auto _ : state) {
+    const auto f = matcher->extract(obs, pair().sa);
+    n = static_cast<const KeypointFeatures&>(*f).keypoints.size();
+  }
+  state.SetLabel(fmt::format("{} {} keypoints", state.range(0) ? "orb" : "sift", n));
+}
+BENCHMARK(BM_ExtractFeatures)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_MatchPair(benchmark::State& state) {
+  const auto matcher = makeFeatureMatcher(featureConfig(state.range(0)));
+  const auto fa = matcher->extract(Observation{pair().a.rgb, {}, {}}, pair().sa);
+  const auto fb = matcher->extract(Observation{pair().b.rgb, {}, {}}, pair().sb);
+  std::size_t n = 0;
+  for (auto _ : state) n = matcher->match(*fa, pair().sa, *fb, pair().sb, true).size();
+  state.SetLabel(fmt::format("{} {} segment matches", state.range(0) ? "orb" : "sift", n));
+}
+BENCHMARK(BM_MatchPair)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_GeometricTraversability(benchmark::State& state) {
+  const CameraConfig camera;
+  const cv::Mat depth = test::floorDepth(camera, nullptr);
+  GeometricTraversabilityConfig config;
+  config.refine_plane = state.range(0) != 0;
+  const auto trav = makeGeometricTraversability(config, camera);
+  const Observation obs{cv::Mat(depth.size(), CV_8UC3, cv::Scalar(0)), depth, {}};
+  const Segments& segs = pair().sa;  // any 320×240 segmentation: majority vote cost
+  for (auto _ : state) benchmark::DoNotOptimize(trav->traversable(obs, segs, depth));
+  state.SetLabel(config.refine_plane ? "RANSAC refine + majority" : "prior plane + majority");
+}
+BENCHMARK(BM_GeometricTraversability)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace tango::perception
+
+int main(int argc, char** argv) {
+  cv::setNumThreads(1);  // one core, as the robot's budget is quoted
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+}
