@@ -5,9 +5,9 @@
 // correspondences. Frames with fewer than `min_inliers` verified matches do not match
 // (empty result, not an error). No learned weights.
 #include <memory>
-#include <vector>
-
 #include <opencv2/core.hpp>
+#include <string>
+#include <vector>
 
 #include "perception/classical/classical_config.hpp"
 #include "perception/segment_matcher.hpp"
