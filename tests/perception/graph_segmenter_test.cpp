@@ -135,6 +135,8 @@ TEST(GraphSegmenter, RejectsBadInput) {
   bad.k = -1;
   EXPECT_THROW(makeGraphSegmenter(bad), Error);
   EXPECT_THROW(mergeRegions(cv::Mat(4, 4, CV_32SC1, cv::Scalar(-1)), cv::Mat(4, 4, CV_32FC3), 0, 1), Error);
+  EXPECT_THROW(mergeRegions(cv::Mat(4, 4, CV_32SC1, cv::Scalar(16)), cv::Mat(4, 4, CV_32FC3), 0, 1), Error);
+  EXPECT_THROW(mergeRegions(cv::Mat(4, 4, CV_32SC1, cv::Scalar(0)), cv::Mat(4, 5, CV_32FC3), 0, 1), Error);
 }
 
 }  // namespace

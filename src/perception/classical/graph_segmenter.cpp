@@ -158,7 +158,8 @@ cv::Mat mergeRegions(const cv::Mat& labels, const cv::Mat& lab, double merge_dis
           labels.cols, labels.rows);
   double lo = 0, hi = 0;
   cv::minMaxLoc(labels, &lo, &hi);
-  require(lo >= 0, "mergeRegions: label {} is negative", lo);
+  require(lo >= 0 && hi < static_cast<double>(labels.total()), "mergeRegions: labels in [{}, {}]: expected 0..{}", lo,
+          hi, labels.total() - 1);
   const int n = static_cast<int>(hi) + 1;
   RegionGraph g(labels, lab, n);
   if (merge_distance > 0) mergeSimilar(g, n, merge_distance);
