@@ -26,6 +26,19 @@ TEST(GeometricTraversability, FlatFloorWithBox) {
   EXPECT_LT(cv::countNonZero(box & (mask != 0)), 0.2 * cv::countNonZero(box));
 }
 
+TEST(GeometricTraversability, NoisyDepthLikeAPrediction) {
+  // Depth error moves a point along its ray, so a relative error e changes its height above
+  // the floor by e · 0.4 m: 5 % noise (a monocular prediction) stays inside the 5 cm band.
+  const CameraConfig camera;
+  cv::Mat floor;
+  cv::Mat depth = test::floorDepth(camera, &floor);
+  cv::Mat noise(depth.size(), CV_32FC1);
+  cv::RNG rng(7);
+  rng.fill(noise, cv::RNG::NORMAL, 1.0, 0.05);
+  depth = depth.mul(cv::max(noise, 0.5));
+  EXPECT_GT(test::iou(geometricTraversable(depth, {}, camera, {}) != 0, floor != 0), 0.9);
+}
+
 TEST(GeometricTraversability, PriorAloneAndRefinedAgree) {
   const CameraConfig camera;
   cv::Mat floor;
