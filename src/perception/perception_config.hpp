@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/camera.hpp"
+#include "perception/classical/classical_config.hpp"
 #include "perception/dnn/dnn_config.hpp"
 #include "perception/gt/gt_config.hpp"
 
@@ -22,6 +23,7 @@ struct PerceptionConfig {
   std::string depth = "sensor";
   std::string traversability = "gt";
   GtConfig gt;
+  ClassicalConfig classical;
   DnnConfig dnn;
 
   void validate() const;
@@ -32,6 +34,7 @@ struct PerceptionConfig {
     v("depth", depth, "sensor | dnn");
     v("traversability", traversability, "gt | geometric | dnn");
     v("gt", gt, "simulator ground-truth back-ends");
+    v("classical", classical, "weight-free back-ends (graph segmentation, SIFT/ORB, ground plane)");
     v("dnn", dnn, "ONNX foundation-model back-ends (docs/models.md)");
   }
 };

@@ -1,5 +1,8 @@
 // The one place that knows every back-end: adding one means a branch here.
 #include "core/error.hpp"
+#include "perception/classical/feature_matcher.hpp"
+#include "perception/classical/geometric_traversability.hpp"
+#include "perception/classical/graph_segmenter.hpp"
 #include "perception/depth_source.hpp"
 #include "perception/dnn/dnn_backends.hpp"
 #include "perception/gt/gt_backends.hpp"
@@ -24,6 +27,7 @@ void PerceptionConfig::validate() const {
   oneOf("depth", depth, {"sensor", "dnn"});
   oneOf("traversability", traversability, {"gt", "geometric", "dnn"});
   gt.validate();
+  classical.validate();
   dnn.validate();
 }
 
@@ -50,6 +54,7 @@ PerceptionConfig perceptionPreset(const std::string& name) {
 std::unique_ptr<Segmenter> makeSegmenter(const PerceptionConfig& config, const PerceptionContext& context) {
   config.validate();
   if (config.segmenter == "gt") return makeGtSegmenter(config.gt, context);
+  if (config.segmenter == "classical") return makeGraphSegmenter(config.classical.segmenter);
   if (config.segmenter == "dnn")
     return makeFastSamSegmenter(config.dnn.fastsam, {context.camera.width, context.camera.height});
   fail("perception.segmenter = '{}': back-end not built into this tango", config.segmenter);
@@ -58,6 +63,7 @@ std::unique_ptr<Segmenter> makeSegmenter(const PerceptionConfig& config, const P
 std::unique_ptr<SegmentMatcher> makeSegmentMatcher(const PerceptionConfig& config, const PerceptionContext& context) {
   config.validate();
   if (config.matcher == "gt") return makeGtSegmentMatcher();
+  if (config.matcher == "classical") return makeFeatureMatcher(config.classical.matcher);
   if (config.matcher == "dnn")
     return makeSuperPointLightGlue(config.dnn.superpoint, config.dnn.lightglue,
                                    {context.camera.width, context.camera.height});
@@ -75,6 +81,8 @@ std::unique_ptr<DepthSource> makeDepthSource(const PerceptionConfig& config, con
 std::unique_ptr<Traversability> makeTraversability(const PerceptionConfig& config, const PerceptionContext& context) {
   config.validate();
   if (config.traversability == "gt") return makeGtTraversability(context);
+  if (config.traversability == "geometric")
+    return makeGeometricTraversability(config.classical.traversability, context.camera);
   if (config.traversability == "dnn") return makeClipTraversability(config.dnn.clip);
   fail("perception.traversability = '{}': back-end not built into this tango", config.traversability);
 }
