@@ -1,0 +1,22 @@
+#pragma once
+// A picture of a map for people: teach images tiled in a grid, each node a dot at its
+// centroid, intra-image edges in white, inter-image edges in yellow across tiles, the
+// goal node ringed in red.
+#include <opencv2/core/mat.hpp>
+
+#include "topomap/topo_map.hpp"
+
+namespace tango::topomap {
+
+struct MapDrawConfig {
+  int columns = 8;          // tiles per row
+  double scale = 0.5;       // tile size relative to the teach image
+  int first_image = 0;      // first teach image drawn
+  int max_images = 64;      // at most this many images
+  void validate() const;
+};
+
+// CV_8UC3 RGB. Maps without stored images are drawn on grey tiles with segment outlines.
+cv::Mat drawMap(const TopoMap& map, const MapDrawConfig& config = {});
+
+}  // namespace tango::topomap

@@ -1,0 +1,33 @@
+#pragma once
+// On-disk topological maps: a folder (format in docs/map_format.md)
+//   MAP/map.json            magic, version, camera, perception, counts, file checksums
+//   MAP/graph.json          nodes and edges
+//   MAP/segments/NNNNN.json one per teach image: segment boxes, RLE masks, descriptors
+//   MAP/images/NNNNN.png    teach RGB (optional)
+// Written atomically (a temporary folder renamed into place). Loading checks
+// everything and throws tango::Error naming the file and the problem; it never crashes
+// on a damaged or truncated map.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "topomap/topo_map.hpp"
+
+namespace tango::topomap {
+
+inline constexpr const char* kMapMagic = "tango-topomap";
+inline constexpr int kMapVersion = 1;
+
+void saveMap(const TopoMap& map, const std::filesystem::path& dir);
+TopoMap loadMap(const std::filesystem::path& dir);
+
+// Run-length code of a binary mask, row-major, alternating runs starting with the run
+// of zeros (0 if the first pixel is set). decodeRle: tango::Error if the runs do not
+// sum to rows·cols.
+std::vector<std::uint32_t> encodeRle(const cv::Mat& mask);
+cv::Mat decodeRle(const std::vector<std::uint32_t>& counts, int rows, int cols);
+
+// FNV-1a 64-bit hash of bytes (the map's file checksums).
+std::uint64_t fnv1a64(const std::string& bytes);
+
+}  // namespace tango::topomap

@@ -1,0 +1,205 @@
+#include "topomap/map_io.hpp"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/core.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "test_util.hpp"
+#include "topomap_fixtures.hpp"
+
+namespace tango::topomap {
+namespace {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+void expectSameMap(const TopoMap& a, const TopoMap& b) {
+  ASSERT_EQ(a.imageCount(), b.imageCount());
+  EXPECT_EQ(a.graph.edges(), b.graph.edges());
+  ASSERT_EQ(a.graph.nodeCount(), b.graph.nodeCount());
+  for (int n = 0; n < a.graph.nodeCount(); ++n) {
+    const auto &x = a.graph.node(n), &y = b.graph.node(n);
+    EXPECT_EQ(x.image, y.image);
+    EXPECT_EQ(x.segment, y.segment);
+    EXPECT_EQ(x.area, y.area);
+    EXPECT_EQ(x.bbox, y.bbox);
+    EXPECT_EQ(x.instance_id, y.instance_id);
+    EXPECT_FLOAT_EQ(x.centroid.x(), y.centroid.x());
+  }
+  for (int i = 0; i < a.imageCount(); ++i) {
+    ASSERT_EQ(a.segments[i].size(), b.segments[i].size());
+    for (std::size_t j = 0; j < a.segments[i].size(); ++j) {
+      EXPECT_EQ(cv::norm(a.segments[i].items[j].mask != b.segments[i].items[j].mask, cv::NORM_INF), 0);
+      EXPECT_EQ(a.segments[i].items[j].descriptor, b.segments[i].items[j].descriptor);
+    }
+  }
+  ASSERT_EQ(a.images.size(), b.images.size());
+  for (std::size_t i = 0; i < a.images.size(); ++i) EXPECT_EQ(cv::norm(a.images[i], b.images[i], cv::NORM_INF), 0);
+  EXPECT_EQ(a.meta.goal_instance_id, b.meta.goal_instance_id);
+  EXPECT_EQ(a.meta.goal_node, b.meta.goal_node);
+  EXPECT_EQ(a.meta.window, b.meta.window);
+  EXPECT_EQ(a.meta.camera.hfov_deg, b.meta.camera.hfov_deg);
+  EXPECT_EQ(a.meta.perception.segmenter, b.meta.perception.segmenter);
+}
+
+TEST(Rle, RoundTripsAndRejectsBadRuns) {
+  cv::Mat m(7, 9, CV_8UC1, cv::Scalar(0));
+  m(cv::Rect(0, 0, 1, 1)) = 1;
+  m(cv::Rect(3, 2, 4, 3)) = 255;
+  const auto rle = encodeRle(m);
+  EXPECT_EQ(rle.front(), 0u);  // the first pixel is set: a leading empty run of zeros
+  EXPECT_EQ(cv::norm(decodeRle(rle, 7, 9) != (m != 0), cv::NORM_INF), 0);
+  EXPECT_THROW(decodeRle({3, 4}, 7, 9), Error);
+  EXPECT_THROW(decodeRle(rle, 0, 9), Error);
+}
+
+TEST(MapIo, SaveLoadRoundTripIsEqual) {
+  auto f = test::makeGtFixture(8);
+  f.map.meta.goal_node = f.map.graph.nodeCount() - 1;
+  f.map.segments[3].items[0].descriptor = {0.25f, -1.5f, 3.0f};
+  const fs::path dir = tango::test::tempDir("map");
+  saveMap(f.map, dir / "m");
+  expectSameMap(f.map, loadMap(dir / "m"));
+  // Saving again over an existing map replaces it atomically.
+  saveMap(f.map, dir / "m");
+  expectSameMap(f.map, loadMap(dir / "m"));
+}
+
+// Rewrites a listed file and updates its checksum in map.json, so the damage reaches
+// the semantic checks instead of the checksum.
+void rewriteListed(const fs::path& map, const std::string& rel, const std::string& bytes) {
+  tango::test::writeBytes(map / rel, bytes);
+  json meta = json::parse(tango::test::readBytes(map / "map.json"));
+  meta["files"][rel] = {{"bytes", bytes.size()}, {"fnv1a64", fmt::format("{:016x}", fnv1a64(bytes))}};
+  tango::test::writeBytes(map / "map.json", meta.dump());
+}
+
+void expectRejected(const fs::path& map, const std::string& what) {
+  try {
+    loadMap(map);
+    ADD_FAILURE() << "accepted: " << what;
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+  }
+}
+
+TEST(MapIo, RejectsDamagedMapsWithClearMessages) {
+  const auto f = test::makeGtFixture(4);
+  const fs::path root = tango::test::tempDir("damage");
+  auto fresh = [&](const std::string& name) {
+    saveMap(f.map, root / name);
+    return root / name;
+  };
+  expectRejected(root / "nothing", "not a map folder");
+  {
+    const fs::path m = fresh("no_meta");
+    fs::remove(m / "map.json");
+    expectRejected(m, "map.json is missing");
+  }
+  {
+    const fs::path m = fresh("magic");
+    std::string s = tango::test::readBytes(m / "map.json");
+    s.replace(s.find("tango-topomap"), 5, "xxxxx");
+    tango::test::writeBytes(m / "map.json", s);
+    expectRejected(m, "not a tango map");
+  }
+  {
+    const fs::path m = fresh("version");
+    json meta = json::parse(tango::test::readBytes(m / "map.json"));
+    meta["version"] = 99;
+    tango::test::writeBytes(m / "map.json", meta.dump());
+    expectRejected(m, "map version 99");
+  }
+  {
+    const fs::path m = fresh("meta_trunc");
+    const std::string s = tango::test::readBytes(m / "map.json");
+    tango::test::writeBytes(m / "map.json", s.substr(0, s.size() / 2));
+    expectRejected(m, "not valid JSON");
+  }
+  {
+    const fs::path m = fresh("graph_trunc");
+    const std::string s = tango::test::readBytes(m / "graph.json");
+    tango::test::writeBytes(m / "graph.json", s.substr(0, s.size() - 10));
+    expectRejected(m, "truncated");
+  }
+  {
+    const fs::path m = fresh("flip");
+    std::string s = tango::test::readBytes(m / "segments/00001.json");
+    s[s.size() / 2] = s[s.size() / 2] == '1' ? '2' : '1';
+    tango::test::writeBytes(m / "segments/00001.json", s);
+    expectRejected(m, "checksum");
+  }
+  {
+    const fs::path m = fresh("missing_image");
+    fs::remove(m / "images/00002.png");
+    expectRejected(m, "missing");
+  }
+  {
+    const fs::path m = fresh("edge_range");
+    json g = json::parse(tango::test::readBytes(m / "graph.json"));
+    g["edges"][0][1] = 100000;
+    rewriteListed(m, "graph.json", g.dump());
+    expectRejected(m, "outside nodes");
+  }
+  {
+    const fs::path m = fresh("edge_kind");
+    json g = json::parse(tango::test::readBytes(m / "graph.json"));
+    g["edges"][0][2] = 5;
+    rewriteListed(m, "graph.json", g.dump());
+    expectRejected(m, "edge kind 5");
+  }
+  {
+    const fs::path m = fresh("node_type");
+    json g = json::parse(tango::test::readBytes(m / "graph.json"));
+    g["nodes"][0][3] = "left";
+    rewriteListed(m, "graph.json", g.dump());
+    expectRejected(m, "malformed field");
+  }
+  {
+    const fs::path m = fresh("rle");
+    json s = json::parse(tango::test::readBytes(m / "segments/00000.json"));
+    s["segments"][0]["rle"].push_back(5);
+    rewriteListed(m, "segments/00000.json", s.dump());
+    expectRejected(m, "runs cover");
+  }
+  {
+    const fs::path m = fresh("area");
+    json s = json::parse(tango::test::readBytes(m / "segments/00000.json"));
+    s["segments"][0]["area"] = 3;
+    rewriteListed(m, "segments/00000.json", s.dump());
+    expectRejected(m, "area 3");
+  }
+  {
+    const fs::path m = fresh("bbox");
+    json s = json::parse(tango::test::readBytes(m / "segments/00000.json"));
+    s["segments"][0]["bbox"][0] = 1000;
+    rewriteListed(m, "segments/00000.json", s.dump());
+    expectRejected(m, "outside the 320x240");
+  }
+  {
+    const fs::path m = fresh("camera");
+    json meta = json::parse(tango::test::readBytes(m / "map.json"));
+    meta["camera"]["hfov_deg"] = -5;
+    tango::test::writeBytes(m / "map.json", meta.dump());
+    expectRejected(m, "hfov_deg");
+  }
+  {
+    const fs::path m = fresh("goal");
+    json meta = json::parse(tango::test::readBytes(m / "map.json"));
+    meta["goal_node"] = 123456;
+    tango::test::writeBytes(m / "map.json", meta.dump());
+    expectRejected(m, "goal node 123456");
+  }
+}
+
+TEST(MapIo, RefusesToSaveAnInconsistentMap) {
+  auto f = test::makeGtFixture(3);
+  f.map.segments[1].items.pop_back();
+  EXPECT_THROW(saveMap(f.map, tango::test::tempDir("bad") / "m"), Error);
+  EXPECT_FALSE(fs::exists(tango::test::tempDir("bad") / "m"));
+}
+
+}  // namespace
+}  // namespace tango::topomap

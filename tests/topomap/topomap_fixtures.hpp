@@ -1,0 +1,33 @@
+#pragma once
+// Shared fixtures of the topomap tests: a generated teach run and its gt map.
+#include "perception/gt/gt_backends.hpp"
+#include "topomap/map_builder.hpp"
+#include "topomap/synthetic_teach_run.hpp"
+
+namespace tango::topomap::test {
+
+struct GtFixture {
+  SyntheticTeachRun run;
+  std::unique_ptr<perception::Segmenter> segmenter;
+  std::unique_ptr<perception::SegmentMatcher> matcher;
+  TopoMap map;
+};
+
+inline GtFixture makeGtFixture(int images = 40, std::uint64_t seed = 1, bool with_floor = false) {
+  GtFixture f;
+  SyntheticTeachConfig c;
+  c.image_count = images;
+  c.seed = seed;
+  c.with_floor = with_floor;
+  f.run = makeSyntheticTeachRun(c);
+  f.segmenter = perception::makeGtSegmenter({}, {});
+  f.matcher = perception::makeGtSegmentMatcher();
+  MapMetadata meta;
+  meta.camera.width = c.width;
+  meta.camera.height = c.height;
+  meta.goal_instance_id = f.run.goal_instance_id;
+  f.map = buildMap(f.run.frames, *f.segmenter, *f.matcher, {}, meta);
+  return f;
+}
+
+}  // namespace tango::topomap::test
