@@ -49,12 +49,17 @@ cv::Mat drawMap(const TopoMap& map, const MapDrawConfig& config) {
     }
     cv::putText(tile, std::to_string(i), cv::Point(3, 12), cv::FONT_HERSHEY_SIMPLEX, 0.35, cv::Scalar(255, 255, 255));
   }
+  // Inter edges first, half-transparent (they are many), intra edges on top.
+  cv::Mat overlay = canvas.clone();
   for (const MapEdge& e : map.graph.edges()) {
     const int ia = map.graph.node(e.a).image, ib = map.graph.node(e.b).image;
-    if (!inView(ia) || !inView(ib)) continue;
-    const cv::Scalar colour = e.kind == EdgeKind::kIntra ? cv::Scalar(255, 255, 255) : cv::Scalar(255, 220, 0);
-    cv::line(canvas, pointOf(e.a), pointOf(e.b), colour, 1, cv::LINE_AA);
+    if (e.kind == EdgeKind::kInter && inView(ia) && inView(ib))
+      cv::line(overlay, pointOf(e.a), pointOf(e.b), cv::Scalar(255, 220, 0), 1, cv::LINE_AA);
   }
+  cv::addWeighted(overlay, 0.5, canvas, 0.5, 0.0, canvas);
+  for (const MapEdge& e : map.graph.edges())
+    if (e.kind == EdgeKind::kIntra && inView(map.graph.node(e.a).image))
+      cv::line(canvas, pointOf(e.a), pointOf(e.b), cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   for (int n = 0; n < map.graph.nodeCount(); ++n)
     if (inView(map.graph.node(n).image)) cv::circle(canvas, pointOf(n), 2, cv::Scalar(0, 200, 255), cv::FILLED);
   if (map.meta.goal_node && inView(map.graph.node(*map.meta.goal_node).image))

@@ -161,10 +161,13 @@ double finite(const json& j, const char* what) {
   return v;
 }
 
-perception::Segments segmentsFromJson(const json& j, int index) {
+perception::Segments segmentsFromJson(const json& j, int index, const CameraConfig& camera) {
   perception::Segments segs;
   segs.width = j.at("width").get<int>();
   segs.height = j.at("height").get<int>();
+  // Checked before any mask is decoded, so a damaged size cannot ask for a huge buffer.
+  require(segs.width == camera.width && segs.height == camera.height, "image {}: segments are {}x{}, camera {}x{}",
+          index, segs.width, segs.height, camera.width, camera.height);
   for (const auto& s : j.at("segments")) {
     perception::Segment seg;
     const auto& b = s.at("bbox");
@@ -235,7 +238,7 @@ TopoMap loadMapUnchecked(const fs::path& dir) {
   const bool has_images = meta.at("has_images").get<bool>();
   for (int i = 0; i < image_count; ++i) {
     const std::string rel = "segments/" + imageName(i, "json");
-    map.segments.push_back(segmentsFromJson(parseJson(readListed(dir, files, rel), rel), i));
+    map.segments.push_back(segmentsFromJson(parseJson(readListed(dir, files, rel), rel), i, map.meta.camera));
     if (has_images) {
       const std::string png = readListed(dir, files, "images/" + imageName(i, "png"));
       cv::Mat bgr = cv::imdecode(cv::Mat(1, static_cast<int>(png.size()), CV_8UC1, const_cast<char*>(png.data())),

@@ -26,15 +26,15 @@ class LocalizerTest : public ::testing::Test {
 
 TEST_F(LocalizerTest, RecoversTheTeachIndexFromAnywhereWithoutAStart) {
   for (std::uint64_t seed : {1, 2, 3, 4}) {  // a few generated episodes
-  f_ = test::makeGtFixture(40, seed);
-  for (int k = 0; k < f_.map.imageCount(); ++k) {
-    Localizer loc = make();
-    const Observation obs = viewNear(k);
-    const auto r = loc.localize(obs, f_.segmenter->segment(obs));
-    ASSERT_FALSE(r.lost()) << k;
-    EXPECT_EQ(r.window_begin, 0);  // the first step searches the whole map
-    EXPECT_NEAR(r.image, k, 1) << "start " << k << " seed " << seed;
-  }
+    f_ = test::makeGtFixture(40, seed);
+    for (int k = 0; k < f_.map.imageCount(); ++k) {
+      Localizer loc = make();
+      const Observation obs = viewNear(k);
+      const auto r = loc.localize(obs, f_.segmenter->segment(obs));
+      ASSERT_FALSE(r.lost()) << k;
+      EXPECT_EQ(r.window_begin, 0);  // the first step searches the whole map
+      EXPECT_NEAR(r.image, k, 1) << "start " << k << " seed " << seed;
+    }
   }
 }
 

@@ -179,6 +179,13 @@ TEST(MapIo, RejectsDamagedMapsWithClearMessages) {
     expectRejected(m, "outside the 320x240");
   }
   {
+    const fs::path m = fresh("seg_size");
+    json s = json::parse(tango::test::readBytes(m / "segments/00002.json"));
+    s["width"] = 1 << 30;
+    rewriteListed(m, "segments/00002.json", s.dump());
+    expectRejected(m, "segments are 1073741824x240");
+  }
+  {
     const fs::path m = fresh("camera");
     json meta = json::parse(tango::test::readBytes(m / "map.json"));
     meta["camera"]["hfov_deg"] = -5;
