@@ -102,14 +102,17 @@ GoalMask gtMetricGoalMask(const GtMetricView& view, const SnapFn& snap, const Ge
   for (int r = 0; r < view.instances.rows; ++r) {
     const auto* in = view.instances.ptr<std::int32_t>(r);
     auto* o = out.costs.ptr<float>(r);
+    std::int32_t run_id = 0;
+    float run_cost = kUnknownCost;
+    Acc* run_acc = nullptr;
     for (int c = 0; c < view.instances.cols; ++c) {
-      const std::int32_t id = in[c];
-      auto it = cost_of.find(id);
-      o[c] = (id > 0 && it != cost_of.end()) ? it->second : kUnknownCost;
-      if (id > 0) {
-        Acc& a = acc[id];
-        a.sx += c, a.sy += r, ++a.n;
+      if (c == 0 || in[c] != run_id) {  // one lookup per run of equal ids
+        run_id = in[c];
+        run_cost = run_id > 0 ? cost_of.at(run_id) : kUnknownCost;
+        run_acc = run_id > 0 ? &acc[run_id] : nullptr;
       }
+      o[c] = run_cost;
+      if (run_acc) run_acc->sx += c, run_acc->sy += r, ++run_acc->n;
     }
   }
   for (const auto& [id, a] : acc)

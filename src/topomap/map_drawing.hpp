@@ -14,6 +14,13 @@ struct MapDrawConfig {
   int first_image = 0;      // first teach image drawn
   int max_images = 64;      // at most this many images
   void validate() const;
+  template <class V>
+  void visit(V&& v) {
+    v("columns", columns, "tiles per row");
+    v("scale", scale, "tile size relative to the teach image");
+    v("first_image", first_image, "first teach image drawn");
+    v("max_images", max_images, "most images drawn");
+  }
 };
 
 // CV_8UC3 RGB. Maps without stored images are drawn on grey tiles with segment outlines.

@@ -20,6 +20,15 @@ struct SyntheticTeachConfig {
   bool with_floor = false;  // a floor band (instance 1) under everything
   std::uint64_t seed = 1;
   void validate() const;
+  template <class V>
+  void visit(V&& v) {
+    v("image_count", image_count, "frames");
+    v("width", width, "image width, pixels");
+    v("height", height, "image height, pixels");
+    v("step_px", step_px, "camera shift per frame, pixels");
+    v("with_floor", with_floor, "add a floor band (instance 1)");
+    v("seed", seed, "random seed of the object layout");
+  }
 };
 
 struct SyntheticObject {

@@ -136,7 +136,12 @@ class GtTraversability : public Traversability {
     for (int r = 0; r < out.rows; ++r) {
       const auto* in = obs.instances.ptr<std::int32_t>(r);
       auto* o = out.ptr<std::uint8_t>(r);
-      for (int c = 0; c < out.cols; ++c) o[c] = ids_.count(in[c]) ? 1 : 0;
+      int run_id = 0;
+      std::uint8_t run_value = 0;
+      for (int c = 0; c < out.cols; ++c) {
+        if (c == 0 || in[c] != run_id) run_id = in[c], run_value = ids_.count(run_id) ? 1 : 0;  // once per run
+        o[c] = run_value;
+      }
     }
     return out;
   }
