@@ -252,6 +252,9 @@ TopoMap loadMapUnchecked(const fs::path& dir) {
   map.graph = graphFromJson(parseJson(readListed(dir, files, "graph.json"), "graph.json"), image_count);
   require(map.graph.nodeCount() == meta.at("node_count").get<int>(), "graph.json has {} nodes, map.json says {}",
           map.graph.nodeCount(), meta.at("node_count").get<int>());
+  require(map.graph.edges().size() == meta.at("edge_count").get<std::size_t>(),
+          "graph.json has {} distinct edges, map.json says {}", map.graph.edges().size(),
+          meta.at("edge_count").get<std::size_t>());
   map.validate();
   return map;
 }

@@ -144,6 +144,14 @@ TEST(MapIo, RejectsDamagedMapsWithClearMessages) {
     expectRejected(m, "outside nodes");
   }
   {
+    const fs::path m = fresh("edge_dup");
+    json g = json::parse(tango::test::readBytes(m / "graph.json"));
+    g["edges"].push_back(g["edges"][0]);  // merged on load: one edge fewer than listed
+    g["edges"].erase(g["edges"].begin() + 1);
+    rewriteListed(m, "graph.json", g.dump());
+    expectRejected(m, "distinct edges");
+  }
+  {
     const fs::path m = fresh("edge_kind");
     json g = json::parse(tango::test::readBytes(m / "graph.json"));
     g["edges"][0][2] = 5;
