@@ -26,8 +26,8 @@ function(tango_add_test_suite stage)
   add_executable(${stage}_tests ${sources})
   target_include_directories(${stage}_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${stage}_tests PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main)
-  gtest_discover_tests(${stage}_tests
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-    PROPERTIES ENVIRONMENT "TANGO_SOURCE_DIR=${PROJECT_SOURCE_DIR};TANGO_BINARY_DIR=${PROJECT_BINARY_DIR}"
-    DISCOVERY_TIMEOUT 60)
+  # Paths are compiled in (test_util.hpp), so tests find them however they are started.
+  target_compile_definitions(${stage}_tests PRIVATE TANGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                    TANGO_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${stage}_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -2,6 +2,10 @@
 // Small helpers shared by the test suites: scratch folders and raw file bytes.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -31,10 +35,24 @@ inline void writeBytes(const std::filesystem::path& p, const std::string& bytes)
   out << bytes;
 }
 
-// Path of the built `tango` executable (set by CTest through TANGO_BINARY_DIR).
-inline std::string tangoExe() {
-  const char* b = std::getenv("TANGO_BINARY_DIR");
-  return std::string(b ? b : ".") + "/bin/tango";
+// Path of the built `tango` executable and of the source tree (compiled in by CMake).
+inline std::string tangoExe() { return std::string(TANGO_BINARY_DIR) + "/bin/tango"; }
+inline std::filesystem::path sourceDir() { return TANGO_SOURCE_DIR; }
+
+// Runs `tango ARGS` (the built binary) in a shell; stdout and stderr are captured together.
+struct CommandRun {
+  int exit_code = -1;
+  std::string output;
+};
+inline CommandRun runTango(const std::string& args) {
+  CommandRun r;
+  FILE* pipe = ::popen((tangoExe() + " " + args + " 2>&1").c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 512> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
+  const int status = ::pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
 }
 
 }  // namespace tango::test

@@ -32,7 +32,9 @@ void ProgressBar::draw(std::size_t done, const std::string& status, bool final) 
   const double frac = total_ ? static_cast<double>(done) / static_cast<double>(total_) : 1.0;
   const std::size_t decile = static_cast<std::size_t>(frac * 10.0);
   if (!tty_ && !final && decile <= last_decile_) return;
+  if (!tty_ && final && done == last_printed_) return;  // the 100 % line is already out
   last_decile_ = decile;
+  last_printed_ = done;
   const double eta = done > 0 ? elapsed * (static_cast<double>(total_) - static_cast<double>(done)) / done : 0.0;
   constexpr int kWidth = 28;
   const int filled = static_cast<int>(frac * kWidth);

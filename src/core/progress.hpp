@@ -24,6 +24,7 @@ class ProgressBar {
   bool tty_;
   std::atomic<std::size_t> done_{0};
   std::size_t last_decile_ = 0;
+  std::size_t last_printed_ = static_cast<std::size_t>(-1);
   bool finished_ = false;
   std::mutex mutex_;
   std::chrono::steady_clock::time_point start_;

@@ -13,24 +13,11 @@ namespace tango {
 namespace {
 namespace fs = std::filesystem;
 
-// The `tango` binary: test::tangoExe() when TANGO_BINARY_DIR is set, else found beside
-// this test program (build/tests/apps_tests → build/bin/tango). CTest currently passes
-// TANGO_BINARY_DIR as a separate property instead of an environment variable
-// (cmake/TangoStage.cmake joins the two ENVIRONMENT entries with an unescaped ';').
-std::string tangoBinary() {
-  if (std::getenv("TANGO_BINARY_DIR")) return test::tangoExe();
-  return (fs::read_symlink("/proc/self/exe").parent_path().parent_path() / "bin" / "tango").string();
-}
-
-// Runs a shell command; returns its exit status and fills `output` (stdout + stderr).
-int run(const std::string& command, std::string& output) {
-  output.clear();
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return -1;
-  char buffer[512];
-  while (std::fgets(buffer, sizeof(buffer), pipe)) output += buffer;
-  const int status = ::pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+// Runs `tango ARGS`; returns its exit status and fills `output` (stdout + stderr).
+int run(const std::string& args, std::string& output) {
+  const test::CommandRun r = test::runTango(args);
+  output = r.output;
+  return r.exit_code;
 }
 
 fs::path makeEpisode(const fs::path& dir) {
@@ -48,7 +35,7 @@ TEST(MapCommand, BuildsAMapAndDrawsIt) {
   const fs::path dir = test::tempDir("cli");
   const fs::path episode = makeEpisode(dir / "episode");
   std::string out;
-  ASSERT_EQ(run(tangoBinary() + " map build --episode " + episode.string() + " --out " + (dir / "map").string() +
+  ASSERT_EQ(run("map build --episode " + episode.string() + " --out " + (dir / "map").string() +
                     " --perception gt",
                 out),
             0)
@@ -57,7 +44,7 @@ TEST(MapCommand, BuildsAMapAndDrawsIt) {
   EXPECT_EQ(map.imageCount(), 12);
   EXPECT_TRUE(map.meta.goal_node.has_value());
   EXPECT_EQ(map.meta.perception.segmenter, "gt");
-  ASSERT_EQ(run(tangoBinary() + " map show " + (dir / "map").string() + " --out " + (dir / "map.png").string(), out),
+  ASSERT_EQ(run("map show " + (dir / "map").string() + " --out " + (dir / "map.png").string(), out),
             0)
       << out;
   EXPECT_TRUE(fs::is_regular_file(dir / "map.png"));
@@ -67,7 +54,7 @@ TEST(MapCommand, BuildsAMapAndDrawsIt) {
 TEST(MapCommand, FailsWithOneLineOnBadInput) {
   const fs::path dir = test::tempDir("cli_bad");
   std::string out;
-  EXPECT_EQ(run(tangoBinary() + " map build --episode " + (dir / "nope").string() + " --out " +
+  EXPECT_EQ(run("map build --episode " + (dir / "nope").string() + " --out " +
                     (dir / "map").string(),
                 out),
             1);
@@ -75,12 +62,12 @@ TEST(MapCommand, FailsWithOneLineOnBadInput) {
   EXPECT_FALSE(fs::exists(dir / "map"));
   fs::create_directories(dir / "broken");
   test::writeBytes(dir / "broken" / "map.json", "{}");
-  EXPECT_EQ(run(tangoBinary() + " map show " + (dir / "broken").string() + " --out " + (dir / "x.png").string(),
+  EXPECT_EQ(run("map show " + (dir / "broken").string() + " --out " + (dir / "x.png").string(),
                 out),
             1);
   EXPECT_NE(out.find("not a tango map"), std::string::npos) << out;
   // An unknown perception preset is refused by the argument parser.
-  EXPECT_NE(run(tangoBinary() + " map build --episode x --out y --perception magic", out), 0);
+  EXPECT_NE(run("map build --episode x --out y --perception magic", out), 0);
 }
 
 }  // namespace

@@ -13,30 +13,8 @@
 namespace tango {
 namespace {
 
-struct CommandRun {
-  int exit_code = -1;
-  std::string output;  // stdout + stderr
-};
-
-// test::tangoExe() needs TANGO_BINARY_DIR, which CTest does not pass (the ENVIRONMENT
-// list in cmake/TangoStage.cmake loses its second entry); fall back to the build tree
-// this test binary lives in (build/tests/apps_tests -> build/bin/tango).
-std::string tangoPath() {
-  if (std::getenv("TANGO_BINARY_DIR")) return test::tangoExe();
-  return (std::filesystem::read_symlink("/proc/self/exe").parent_path().parent_path() / "bin" / "tango").string();
-}
-
-CommandRun runTango(const std::string& args) {
-  const std::string cmd = tangoPath() + " " + args + " 2>&1";
-  CommandRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 512> buf{};
-  while (fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using test::CommandRun;
+using test::runTango;
 
 TEST(RenderCommand, WritesAPanelOfThreeImages) {
   const auto dir = test::tempDir("out");

@@ -15,12 +15,6 @@
 
 namespace tango::test {
 
-inline std::filesystem::path sourceDir() {
-  if (const char* s = std::getenv("TANGO_SOURCE_DIR")) return s;
-  // This header lives in <source>/tests/perception/dnn/.
-  return std::filesystem::path(__FILE__).parent_path().parent_path().parent_path().parent_path();
-}
-
 // Folder holding the generated models; ADD_FAILURE + empty path if python3-onnx fails.
 // CTest runs every test in its own process, so the models are generated once per version
 // of the script (the folder is named after its hash) into a temporary folder that is
