@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace tango::sim::raster {
 
@@ -130,6 +131,55 @@ bool PerspectiveView::boxVisible(const Eigen::AlignedBox3f& box) const {
     out_b += fy * p.y() + (cy - h + 0.5f) * p.z() > 0.0f;
   }
   return out_near < 8 && out_l < 8 && out_r < 8 && out_t < 8 && out_b < 8;
+}
+
+bool PerspectiveView::screenBounds(const Eigen::AlignedBox3f& box, int& c0, int& r0, int& c1, int& r1,
+                                   float& max_key) const {
+  float u_lo = std::numeric_limits<float>::max(), u_hi = -u_lo, v_lo = u_lo, v_hi = -u_lo, z_lo = u_lo;
+  for (int c = 0; c < 8; ++c) {
+    const Vec3f p = toView(box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)));
+    if (p.z() < near) return false;
+    const float u = fx * p.x() / p.z() + cx, v = fy * p.y() / p.z() + cy;
+    u_lo = std::min(u_lo, u), u_hi = std::max(u_hi, u), v_lo = std::min(v_lo, v), v_hi = std::max(v_hi, v);
+    z_lo = std::min(z_lo, p.z());
+  }
+  c0 = std::max(0, static_cast<int>(std::floor(u_lo)));
+  c1 = std::min(width - 1, static_cast<int>(std::ceil(u_hi)));
+  r0 = std::max(0, static_cast<int>(std::floor(v_lo)));
+  r1 = std::min(height - 1, static_cast<int>(std::ceil(v_hi)));
+  max_key = 1.0f / z_lo;
+  return c0 <= c1 && r0 <= r1;
+}
+
+TANGO_SIMD_CLONES void TileKeys::build(const float* key, int width, int height) {
+  tiles_x = (width + kTile - 1) / kTile;
+  tiles_y = (height + kTile - 1) / kTile;
+  min_key.assign(static_cast<std::size_t>(tiles_x) * tiles_y, std::numeric_limits<float>::max());
+  std::vector<float> column_min(static_cast<std::size_t>(width));
+  for (int ty = 0; ty < tiles_y; ++ty) {
+    // Min over the tile's rows per column (vectorized), then over each tile's columns.
+    const int r0 = ty * kTile, r1 = std::min(height, r0 + kTile);
+    std::copy(key + static_cast<std::size_t>(r0) * width, key + static_cast<std::size_t>(r0 + 1) * width,
+              column_min.begin());
+    for (int r = r0 + 1; r < r1; ++r) {
+      const float* k = key + static_cast<std::size_t>(r) * width;
+      for (int c = 0; c < width; ++c) column_min[c] = std::min(column_min[c], k[c]);
+    }
+    float* tiles = min_key.data() + static_cast<std::size_t>(ty) * tiles_x;
+    for (int tx = 0; tx < tiles_x; ++tx) {
+      const int c0 = tx * kTile, c1 = std::min(width, c0 + kTile);
+      float m = column_min[c0];
+      for (int c = c0 + 1; c < c1; ++c) m = std::min(m, column_min[c]);
+      tiles[tx] = m;
+    }
+  }
+}
+
+bool TileKeys::hides(int c0, int r0, int c1, int r1, float max_key) const {
+  for (int ty = r0 / kTile; ty <= r1 / kTile; ++ty)
+    for (int tx = c0 / kTile; tx <= c1 / kTile; ++tx)
+      if (!(min_key[static_cast<std::size_t>(ty) * tiles_x + tx] > max_key)) return false;
+  return true;
 }
 
 TopDownView::TopDownView(float x_min_, float z_min_, float metres_per_pixel, float max_height_, int width_, int height_)

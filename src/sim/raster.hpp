@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 #include "core/camera.hpp"
 #include "core/geometry.hpp"
@@ -39,9 +40,22 @@ int clipNear(const Vec3f in[3], float near, Vec3f out[4]);
 void fillConvex(const Vec2f* poly, int n, const KeyPlane& plane, std::int32_t tri, int width, int height, float* key,
                 std::int32_t* ids);
 
+// Occlusion culling with a coarse buffer: per kTile x kTile pixel tile, the smallest
+// (farthest) key written so far. An object whose nearest possible key is below that
+// of every tile under its screen rectangle is hidden.
+constexpr int kTile = 8;
+struct TileKeys {
+  int tiles_x = 0, tiles_y = 0;
+  std::vector<float> min_key;
+  void build(const float* key, int width, int height);
+  // Hidden: every tile meeting pixels [c0, c1] x [r0, r1] already holds keys > max_key.
+  bool hides(int c0, int r0, int c1, int r1, float max_key) const;
+};
+
 // Pinhole camera (core/camera.hpp) at world_from_camera.
 struct PerspectiveView {
   static constexpr float kEmptyKey = 0.0f;
+  static constexpr bool kOcclusionCulling = true;
   PerspectiveView(const Eigen::Isometry3d& world_from_camera, const Intrinsics& k, float near);
 
   int width = 0, height = 0;
@@ -57,12 +71,24 @@ struct PerspectiveView {
   bool keyPlane(const Vec3f& n, float d, KeyPlane& out) const;
   int clipAndProject(const Vec3f tri[3], Vec2f out[4]) const;
   bool boxVisible(const Eigen::AlignedBox3f& box) const;
+  // The viewer stands within the box's x-z extent: such objects (the room around the
+  // camera) are drawn first, as occluders.
+  bool surrounds(const Eigen::AlignedBox3f& box) const {
+    return origin.x() >= box.min().x() && origin.x() <= box.max().x() && origin.z() >= box.min().z() &&
+           origin.z() <= box.max().z();
+  }
+  // Pixel rectangle (clamped to the image) and largest key (nearest depth) of the box;
+  // false when part of it lies behind the near plane (no bound: draw it).
+  bool screenBounds(const Eigen::AlignedBox3f& box, int& c0, int& r0, int& c1, int& r1, float& max_key) const;
 };
 
 // Orthographic view from above of [x_min, x_min + width mpp] × [z_min, z_min + height mpp]
 // (rows = +z), keeping geometry below max_height. Key = height y.
 struct TopDownView {
   static constexpr float kEmptyKey = -std::numeric_limits<float>::infinity();
+  static constexpr bool kOcclusionCulling = false;
+  bool surrounds(const Eigen::AlignedBox3f&) const { return true; }
+  bool screenBounds(const Eigen::AlignedBox3f&, int&, int&, int&, int&, float&) const { return false; }
   TopDownView(float x_min, float z_min, float metres_per_pixel, float max_height, int width, int height);
 
   int width = 0, height = 0;

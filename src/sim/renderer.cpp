@@ -51,6 +51,8 @@ struct Scratch {
   std::vector<float> key;
   std::vector<std::int32_t> tri;
   std::vector<Vec3f> cam;  // view-space vertices (only ranges of visible instances)
+  std::vector<std::uint32_t> deferred;  // instances drawn after the occluders
+  raster::TileKeys tiles;
 };
 
 Scratch& threadScratch() {
@@ -202,8 +204,7 @@ void Renderer::Impl::rasterize(const View& view, Scratch& scratch) const {
   scratch.tri.assign(n, -1);
   if (scratch.cam.size() < verts.size()) scratch.cam.resize(verts.size());
   const bool cull = config.cull_back_faces;
-  for (const Inst& inst : insts) {
-    if (inst.tri_begin == inst.tri_end || !view.boxVisible(inst.box)) continue;
+  auto draw = [&](const Inst& inst) {
     for (std::uint32_t v = inst.vert_begin; v < inst.vert_end; ++v) scratch.cam[v] = view.toView(verts[v]);
     for (std::uint32_t ti = inst.tri_begin; ti < inst.tri_end; ++ti) {
       const Tri& t = tris[ti];
@@ -218,6 +219,26 @@ void Renderer::Impl::rasterize(const View& view, Scratch& scratch) const {
       raster::fillConvex(poly, m, plane, static_cast<std::int32_t>(ti), w, h, scratch.key.data(),
                          scratch.tri.data());
     }
+  };
+  // Pass 1: what surrounds the viewer (its room), the likely occluders. Pass 2: the
+  // rest, skipping objects the coarse tile buffer proves hidden.
+  scratch.deferred.clear();
+  for (std::uint32_t i = 0; i < insts.size(); ++i) {
+    const Inst& inst = insts[i];
+    if (inst.tri_begin == inst.tri_end || !view.boxVisible(inst.box)) continue;
+    if (View::kOcclusionCulling && !view.surrounds(inst.box))
+      scratch.deferred.push_back(i);
+    else
+      draw(inst);
+  }
+  if (scratch.deferred.empty()) return;
+  scratch.tiles.build(scratch.key.data(), w, h);
+  for (std::uint32_t i : scratch.deferred) {
+    int c0, r0, c1, r1;
+    float max_key;
+    if (view.screenBounds(insts[i].box, c0, r0, c1, r1, max_key) && scratch.tiles.hides(c0, r0, c1, r1, max_key))
+      continue;
+    draw(insts[i]);
   }
 }
 
@@ -287,7 +308,7 @@ TANGO_SIMD_CLONES void shadeProceduralSpan(const PreparedTexture& tex, const Spa
   constexpr int kMask = kNoiseTableSize - 1;
   alignas(32) float ss[kChunk], ts[kChunk], ns[kChunk], fs[kChunk];
   alignas(32) std::int32_t fine[kChunk], coarse[kChunk];
-  alignas(32) std::uint8_t col[3][kChunk];
+  alignas(32) std::int32_t col[3][kChunk];
   const float* table = tex.table;
   for (int b = c0; b < c1; b += kChunk) {
     const int n = std::min(kChunk, c1 - b);
@@ -311,15 +332,15 @@ TANGO_SIMD_CLONES void shadeProceduralSpan(const PreparedTexture& tex, const Spa
     for (int i = 0; i < n; ++i) ns[i] = 0.55f * table[fine[i]] + 0.45f * table[coarse[i]];
     for (int i = 0; i < n; ++i) fs[i] = texturePatternFromNoise<K>(tex, ns[i], ss[i], ts[i]);
     for (int ch = 0; ch < 3; ++ch)
-      for (int i = 0; i < n; ++i) {
-        const float v = k.base[ch] + fs[i] * k.delta[ch];
-        col[ch][i] = static_cast<std::uint8_t>(static_cast<int>((v < 255.0f ? v : 255.0f) + 0.5f));
+      for (int i = 0; i < n; ++i) {  // clamp as integers: float min/max would branch here
+        const std::int32_t v = static_cast<std::int32_t>(k.base[ch] + fs[i] * k.delta[ch] + 0.5f);
+        col[ch][i] = v < 255 ? v : 255;
       }
     std::uint8_t* out = rgb + 3 * b;
     for (int i = 0; i < n; ++i) {
-      out[3 * i] = col[0][i];
-      out[3 * i + 1] = col[1][i];
-      out[3 * i + 2] = col[2][i];
+      out[3 * i] = static_cast<std::uint8_t>(col[0][i]);
+      out[3 * i + 1] = static_cast<std::uint8_t>(col[1][i]);
+      out[3 * i + 2] = static_cast<std::uint8_t>(col[2][i]);
     }
   }
 }
