@@ -8,6 +8,7 @@
 // from a hash, deterministic) sampled twice per point at two scales with per-seed
 // offsets: cheap enough for the renderer's per-pixel shading.
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include "sim/scene.hpp"
@@ -49,18 +50,21 @@ inline float textureNoise(const PreparedTexture& tex, float s, float t) {
 template <SurfaceTexture::Kind K>
 inline float texturePatternFromNoise(const PreparedTexture& tex, float n, float s, float t) {
   using Kind = SurfaceTexture::Kind;
+  // Branch-free forms (abs, integer parity) so the renderer's span loops vectorize.
   auto frac = [](float x) { return x - static_cast<float>(static_cast<int>(x + 4096.0f) - 4096); };
+  auto clamp01 = [](float x) { return 0.5f * (std::abs(x) - std::abs(x - 1.0f) + 1.0f); };
   if constexpr (K == Kind::kStripes) {
-    return 0.55f * (frac(s * tex.inv_scale) < 0.5f ? 1.0f : 0.0f) + 0.45f * n;
+    const int half_periods = static_cast<int>(2.0f * s * tex.inv_scale + 8192.0f);
+    return 0.55f * static_cast<float>(1 - (half_periods & 1)) + 0.45f * n;
   } else if constexpr (K == Kind::kChecker) {
     const int a = static_cast<int>(s * tex.inv_scale + 4096.0f) + static_cast<int>(t * tex.inv_scale + 4096.0f);
     return 0.5f * static_cast<float>(a & 1) + 0.5f * n;
   } else if constexpr (K == Kind::kWood) {
     const float ring = frac(t * tex.inv_scale + 3.0f * n);
-    return 0.35f * n + 0.65f * (ring < 0.5f ? 2.0f * ring : 2.0f - 2.0f * ring);
+    return 0.35f * n + 0.65f * (1.0f - std::abs(2.0f * ring - 1.0f));
   } else if constexpr (K == Kind::kSpots) {
-    const float v = (n - 0.5f) * 6.0f;
-    return v < 0.0f ? 0.25f * n : (v > 1.0f ? 1.0f : v);
+    const float spot = clamp01((n - 0.5f) * 6.0f);
+    return spot + 0.25f * n * (1.0f - spot);
   } else {
     return n;
   }
