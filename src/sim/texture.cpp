@@ -37,7 +37,7 @@ float valueNoise(int x, int y, int period, std::uint32_t octave) {
 std::vector<float> buildNoiseTable() {
   // Octaves of 64 .. 4 texels: blobs from large to fine, normalised to [0, 1].
   constexpr int kPeriods[] = {4, 8, 16, 32, 64};
-  constexpr float kAmplitudes[] = {0.30f, 0.25f, 0.20f, 0.14f, 0.11f};
+  constexpr float kAmplitudes[] = {0.24f, 0.21f, 0.19f, 0.18f, 0.18f};
   std::vector<float> table(static_cast<std::size_t>(kNoiseTableSize) * kNoiseTableSize);
   for (int y = 0; y < kNoiseTableSize; ++y)
     for (int x = 0; x < kNoiseTableSize; ++x) {

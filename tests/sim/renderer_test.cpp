@@ -4,10 +4,13 @@
 
 #include <cmath>
 #include <opencv2/core.hpp>
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgproc.hpp>
 #include <numbers>
 #include <thread>
 
 #include "core/error.hpp"
+#include "sim/house_generator.hpp"
 #include "sim/scene_builder.hpp"
 
 namespace tango::sim {
@@ -244,6 +247,55 @@ TEST(Renderer, RejectsBadInput) {
   EXPECT_THROW(renderer.renderTopDown(0, 0, 1000, 1, 0.01, 2), Error);  // 100000 columns
   EXPECT_THROW(Renderer(scene, RenderConfig{.ambient = 1.5}), Error);
   EXPECT_THROW(Renderer(Scene{}), Error);  // empty scene
+}
+
+}  // namespace
+}  // namespace tango::sim
+
+namespace tango::sim {
+namespace {
+
+TEST(Renderer, HouseRendersAreDeterministicPerSeed) {
+  const Scene a = generateHouse(11), a2 = generateHouse(11), b = generateHouse(12);
+  const Pose pa{roomCentres(a).front(), 0.4}, pb{roomCentres(b).front(), 0.4};
+  const Observation oa = Renderer(a).render(pa, CameraConfig{}), oa2 = Renderer(a2).render(pa, CameraConfig{});
+  const Observation ob = Renderer(b).render(pb, CameraConfig{});
+  EXPECT_TRUE(sameImage(oa.rgb, oa2.rgb));
+  EXPECT_TRUE(sameImage(oa.depth, oa2.depth));
+  EXPECT_TRUE(sameImage(oa.instances, oa2.instances));
+  EXPECT_FALSE(sameImage(oa.rgb, ob.rgb));
+  // Indoors: every pixel sees something (floor, walls, ceiling) within the depth range.
+  EXPECT_EQ(cv::countNonZero(oa.instances), 320 * 240);
+}
+
+TEST(Renderer, HouseTexturesGiveFeaturesThatMatchAcrossNearbyViews) {
+  const Scene house = generateHouse(5);
+  const Renderer renderer(house);
+  CameraConfig camera;
+  camera.height_m = 1.31;  // map camera
+  const Vec3d c = roomCentres(house).front();
+  const Observation a = renderer.render(Pose{c, 0.2}, camera);
+  const Observation b = renderer.render(Pose{c + Vec3d(0.05, 0, -0.1), 0.25}, camera);
+  auto orb = cv::ORB::create(500);
+  std::vector<cv::KeyPoint> ka, kb;
+  cv::Mat da, db, ga, gb;
+  cv::cvtColor(a.rgb, ga, cv::COLOR_RGB2GRAY);
+  cv::cvtColor(b.rgb, gb, cv::COLOR_RGB2GRAY);
+  orb->detectAndCompute(ga, cv::noArray(), ka, da);
+  orb->detectAndCompute(gb, cv::noArray(), kb, db);
+  EXPECT_GE(ka.size(), 200u);
+  std::vector<cv::DMatch> matches;
+  cv::BFMatcher(cv::NORM_HAMMING, true).match(da, db, matches);
+  // A match is right if both keypoints see the same instance.
+  int good = 0;
+  for (const auto& m : matches) {
+    const cv::Point pa = ka[m.queryIdx].pt, pb = kb[m.trainIdx].pt;
+    if (m.distance < 50 && a.instances.at<std::int32_t>(pa) == b.instances.at<std::int32_t>(pb)) ++good;
+  }
+  // Measured: 57 of 99 cross-checked matches (house 5, 11 cm and 3 degrees apart); the
+  // bounds leave room for texture tuning but fail for flat or aliasing textures.
+  EXPECT_GE(good, 40) << matches.size() << " cross-checked matches";
+  EXPECT_GE(2 * good, static_cast<int>(matches.size()));
 }
 
 }  // namespace
