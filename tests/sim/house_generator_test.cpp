@@ -121,6 +121,27 @@ std::map<std::string, int> categoryCounts(const Scene& s) {
   return counts;
 }
 
+// One navigable region: the largest holds everything but grid slivers under 0.05 m²
+// (a few cells where the 5 cm grid meets a corner), it is at least 25 m², and every
+// room centre (spawn point) lies in it.
+void expectOneNavigableRegion(const Scene& s) {
+  const Occupancy occ = occupancy(s);
+  ASSERT_FALSE(occ.component_area_m2.empty());
+  const auto largest = std::max_element(occ.component_area_m2.begin(), occ.component_area_m2.end());
+  EXPECT_GE(*largest, 25.0);
+  const auto main_region = largest - occ.component_area_m2.begin();
+  for (std::size_t k = 0; k < occ.component_area_m2.size(); ++k) {
+    if (static_cast<std::ptrdiff_t>(k) == main_region) continue;
+    const auto cell = std::find(occ.component.begin(), occ.component.end(), static_cast<int>(k)) - occ.component.begin();
+    EXPECT_LT(occ.component_area_m2[k], 0.05) << "a second navigable region at x = "
+                                              << occ.x0 + (cell % occ.nx + 0.5) * kCell
+                                              << ", z = " << occ.z0 + (cell / occ.nx + 0.5) * kCell;
+  }
+  // Room centres (spawn points) are free and in the big region.
+  for (const Vec3d& c : roomCentres(s))
+    EXPECT_EQ(occ.cellAt(c.x(), c.z()), main_region) << c.transpose();
+}
+
 TEST(HouseGenerator, SameSeedGivesTheSameSceneBitForBit) {
   const Scene a = generateHouse(7), b = generateHouse(7);
   ASSERT_EQ(a.vertices.size(), b.vertices.size());
@@ -154,24 +175,27 @@ TEST(HouseGenerator, EverySeedGivesAValidConnectedHouse) {
     EXPECT_EQ(counts.at("ceiling"), rooms);
     EXPECT_NEAR(s.bounds().min().y(), 0.0f, 1e-6f);
     EXPECT_NEAR(s.bounds().max().y(), 2.5f, 1e-5f);  // ceilings; nothing pokes through
-    const Occupancy occ = occupancy(s);
-    ASSERT_FALSE(occ.component_area_m2.empty());
-    // One navigable region: the largest holds everything but grid slivers under 0.05 m²
-    // (a few cells where the 5 cm grid meets a corner), and it is large.
-    const auto largest = std::max_element(occ.component_area_m2.begin(), occ.component_area_m2.end());
-    EXPECT_GE(*largest, 25.0);
-    const auto main_region = largest - occ.component_area_m2.begin();
-    for (std::size_t k = 0; k < occ.component_area_m2.size(); ++k) {
-      if (static_cast<std::ptrdiff_t>(k) == main_region) continue;
-      const auto cell = std::find(occ.component.begin(), occ.component.end(), static_cast<int>(k)) - occ.component.begin();
-      EXPECT_LT(occ.component_area_m2[k], 0.05) << "a second navigable region at x = "
-                                                << occ.x0 + (cell % occ.nx + 0.5) * kCell
-                                                << ", z = " << occ.z0 + (cell / occ.nx + 0.5) * kCell;
-    }
-    // Room centres (spawn points) are free and in the big region.
-    for (const Vec3d& c : roomCentres(s))
-      EXPECT_EQ(occ.cellAt(c.x(), c.z()), main_region) << c.transpose();
+    expectOneNavigableRegion(s);
   }
+}
+
+TEST(HouseGenerator, ExtremeConfigsStayConnected) {
+  HouseConfig narrow_doors;
+  narrow_doors.door_width_m = 0.6;
+  narrow_doors.min_rooms = narrow_doors.max_rooms = 8;
+  narrow_doors.free_standing_fraction = 1.0;
+  HouseConfig wide_doors;
+  wide_doors.door_width_m = 1.6;
+  wide_doors.min_rooms = 1;
+  wide_doors.max_rooms = 2;
+  HouseConfig many_rooms;
+  many_rooms.min_rooms = many_rooms.max_rooms = 12;
+  many_rooms.rug_probability = 1.0;
+  for (const HouseConfig& config : {narrow_doors, wide_doors, many_rooms})
+    for (std::uint64_t seed = 100; seed < 108; ++seed) {
+      SCOPED_TRACE("seed " + std::to_string(seed) + " doors " + std::to_string(config.door_width_m));
+      expectOneNavigableRegion(generateHouse(seed, config));
+    }
 }
 
 TEST(HouseGenerator, FurnishesWithHm3dCategories) {
