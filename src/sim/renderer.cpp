@@ -12,6 +12,7 @@
 
 #include "core/error.hpp"
 #include "sim/raster.hpp"
+#include "sim/span_shading.hpp"
 #include "sim/texture.hpp"
 
 namespace tango::sim {
@@ -287,66 +288,6 @@ void Renderer::render(const Pose& pose, const CameraConfig& camera, Observation&
   }
 }
 
-namespace {
-
-// Per-span constants of a procedural texture: texture coordinates s, t are affine in
-// the column along the ray (s = os + z (rs + dus c)), colour = base + pattern * delta
-// (already shaded).
-struct SpanConstants {
-  float os, rs, dus, ot, rt, dut;
-  float base[3], delta[3];
-  std::int32_t id;
-  float max_depth;
-};
-
-// Shades in chunks as structure-of-arrays loops the compiler vectorizes (coordinates,
-// texel indices, pattern, colour); only the two noise-table gathers per pixel are scalar.
-template <SurfaceTexture::Kind K>
-TANGO_SIMD_CLONES void shadeProceduralSpan(const PreparedTexture& tex, const SpanConstants& k, const float* key, int c0, int c1,
-                         std::uint8_t* rgb, float* depth, std::int32_t* ids) {
-  constexpr int kChunk = 64;
-  constexpr int kMask = kNoiseTableSize - 1;
-  alignas(32) float ss[kChunk], ts[kChunk], ns[kChunk], fs[kChunk];
-  alignas(32) std::int32_t fine[kChunk], coarse[kChunk];
-  alignas(32) std::int32_t col[3][kChunk];
-  const float* table = tex.table;
-  for (int b = c0; b < c1; b += kChunk) {
-    const int n = std::min(kChunk, c1 - b);
-    for (int i = 0; i < n; ++i) {
-      const float z = 1.0f / key[b + i];
-      const float fc = static_cast<float>(b + i);
-      const float s = k.os + z * (k.rs + k.dus * fc);
-      const float t = k.ot + z * (k.rt + k.dut * fc);
-      ss[i] = s;
-      ts[i] = t;
-      const bool in_range = z <= k.max_depth;
-      depth[b + i] = in_range ? z : 0.0f;
-      ids[b + i] = in_range ? k.id : 0;
-      const int i0 = static_cast<int>(s * tex.fine_texels_per_m + tex.offset_s) & kMask;
-      const int j0 = static_cast<int>(t * tex.fine_texels_per_m + tex.offset_t) & kMask;
-      const int i1 = static_cast<int>(t * tex.coarse_texels_per_m + tex.offset_s2) & kMask;
-      const int j1 = static_cast<int>(s * tex.coarse_texels_per_m + tex.offset_t2) & kMask;
-      fine[i] = j0 * kNoiseTableSize + i0;
-      coarse[i] = j1 * kNoiseTableSize + i1;
-    }
-    for (int i = 0; i < n; ++i) ns[i] = 0.55f * table[fine[i]] + 0.45f * table[coarse[i]];
-    for (int i = 0; i < n; ++i) fs[i] = texturePatternFromNoise<K>(tex, ns[i], ss[i], ts[i]);
-    for (int ch = 0; ch < 3; ++ch)
-      for (int i = 0; i < n; ++i) {  // clamp as integers: float min/max would branch here
-        const std::int32_t v = static_cast<std::int32_t>(k.base[ch] + fs[i] * k.delta[ch] + 0.5f);
-        col[ch][i] = v < 255 ? v : 255;
-      }
-    std::uint8_t* out = rgb + 3 * b;
-    for (int i = 0; i < n; ++i) {
-      out[3 * i] = static_cast<std::uint8_t>(col[0][i]);
-      out[3 * i + 1] = static_cast<std::uint8_t>(col[1][i]);
-      out[3 * i + 2] = static_cast<std::uint8_t>(col[2][i]);
-    }
-  }
-}
-
-}  // namespace
-
 void Renderer::Impl::shadeSpan(const raster::PerspectiveView& view, const Tri& t, const Vec3f& ray_row,
                                const float* key, int c0, int c1, float max_depth, std::uint8_t* rgb, float* depth,
                                std::int32_t* ids) const {
@@ -367,7 +308,7 @@ void Renderer::Impl::shadeSpan(const raster::PerspectiveView& view, const Tri& t
   // Texture plane axes (as in color()): normal x -> (z, y), y -> (x, z), z -> (x, y).
   const int as = t.axis == 0 ? 2 : 0, at = t.axis == 1 ? 2 : 1;
   const float shade = front ? t.shade_front : t.shade_back;
-  SpanConstants k{view.origin[as], ray_row[as], view.ray_du[as], view.origin[at], ray_row[at], view.ray_du[at],
+  raster::SpanConstants k{view.origin[as], ray_row[as], view.ray_du[as], view.origin[at], ray_row[at], view.ray_du[at],
                   {}, {}, inst.id, max_depth};
   for (int ch = 0; ch < 3; ++ch) {
     k.base[ch] = inst.tex.base[ch] * shade;
@@ -375,11 +316,11 @@ void Renderer::Impl::shadeSpan(const raster::PerspectiveView& view, const Tri& t
   }
   using Kind = SurfaceTexture::Kind;
   switch (inst.tex.kind) {
-    case Kind::kStripes: shadeProceduralSpan<Kind::kStripes>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
-    case Kind::kChecker: shadeProceduralSpan<Kind::kChecker>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
-    case Kind::kWood: shadeProceduralSpan<Kind::kWood>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
-    case Kind::kSpots: shadeProceduralSpan<Kind::kSpots>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
-    default: shadeProceduralSpan<Kind::kNoise>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
+    case Kind::kStripes: raster::shadeProceduralSpan<Kind::kStripes>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
+    case Kind::kChecker: raster::shadeProceduralSpan<Kind::kChecker>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
+    case Kind::kWood: raster::shadeProceduralSpan<Kind::kWood>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
+    case Kind::kSpots: raster::shadeProceduralSpan<Kind::kSpots>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
+    default: raster::shadeProceduralSpan<Kind::kNoise>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
   }
 }
 
