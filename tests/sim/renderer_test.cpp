@@ -95,6 +95,32 @@ TEST(Renderer, VertexColoursInterpolateAcrossTheTriangle) {
   EXPECT_LT(top[0], 20);
 }
 
+TEST(Renderer, ImageTexturesFollowTheUvs) {
+  SceneBuilder b;
+  const auto quad = b.addInstance("picture");
+  // 2 x 2 m facing the camera 1 m ahead: bottom-left, bottom-right, top-right, top-left.
+  b.addQuad(quad, {-1, -0.6f, -1}, {1, -0.6f, -1}, {1, 1.4f, -1}, {-1, 1.4f, -1});
+  b.addBox(b.addInstance("wall"), {-50, -50, -3}, {50, 50, -2.9f});
+  Scene scene = b.build();  // image and uvs are added below: build() validates without them
+  scene.instances[0].texture.kind = SurfaceTexture::Kind::kImage;
+  scene.instances[0].texture.image = 0;
+  scene.vertex_uvs.assign(scene.vertices.size(), Vec2f::Zero());
+  const Vec2f uv[4] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};  // v down: top of the image is the top of the quad
+  for (int i = 0; i < 4; ++i) scene.vertex_uvs[i] = uv[i];
+  cv::Mat image(2, 2, CV_8UC3);
+  image.at<cv::Vec3b>(0, 0) = {255, 0, 0};      // top-left red
+  image.at<cv::Vec3b>(0, 1) = {0, 255, 0};      // top-right green
+  image.at<cv::Vec3b>(1, 0) = {0, 0, 255};      // bottom-left blue
+  image.at<cv::Vec3b>(1, 1) = {255, 255, 255};  // bottom-right white
+  scene.texture_images = {image};
+  const Observation obs = Renderer(scene, RenderConfig{.ambient = 1.0, .diffuse = 0.0}).render(kOrigin, CameraConfig{});
+  EXPECT_EQ(obs.rgb.at<cv::Vec3b>(90, 130), cv::Vec3b(255, 0, 0));
+  EXPECT_EQ(obs.rgb.at<cv::Vec3b>(90, 190), cv::Vec3b(0, 255, 0));
+  EXPECT_EQ(obs.rgb.at<cv::Vec3b>(150, 130), cv::Vec3b(0, 0, 255));
+  EXPECT_EQ(obs.rgb.at<cv::Vec3b>(150, 190), cv::Vec3b(255, 255, 255));
+  EXPECT_EQ(obs.instances.at<std::int32_t>(150, 190), static_cast<std::int32_t>(quad));
+}
+
 TEST(Renderer, BeyondMaxDepthReadsZero) {
   SceneBuilder b;
   addWallAhead(b, 2.0f);
