@@ -3,7 +3,10 @@
 // pinhole camera, height for the top-down view) and a triangle-index buffer, by
 // scanline spans from edge functions. Depth comes from the triangle's plane, not from
 // interpolated vertex values, so it is exact for planes however they are clipped.
-// Pass 2 shades each pixel once from the world point it sees.
+// Pass 2 shades each pixel once from the world point it sees, span by span (runs of
+// one triangle along a row; span_shading.hpp). Instances are culled by their boxes
+// against the frustum and, for pinhole views, against a coarse tile buffer filled by
+// the objects around the camera (its room), which hides most of the other rooms.
 #include "sim/renderer.hpp"
 
 #include <algorithm>
@@ -82,7 +85,8 @@ struct Renderer::Impl {
 
   Impl(const Scene& s, const RenderConfig& c);
 
-  // Rasterizes instances passing `visible` with `view` (a raster::View) into scratch.
+  // Rasterizes the instances `view` (raster::PerspectiveView / TopDownView) can see
+  // (frustum culled, then occlusion culled for the pinhole view) into scratch.
   template <class View>
   void rasterize(const View& view, Scratch& scratch) const;
   // Colour of triangle t at world point p.
