@@ -3,7 +3,10 @@
 // pinhole camera, height for the top-down view) and a triangle-index buffer, by
 // scanline spans from edge functions. Depth comes from the triangle's plane, not from
 // interpolated vertex values, so it is exact for planes however they are clipped.
-// Pass 2 shades each pixel once from the world point it sees.
+// Pass 2 shades each pixel once from the world point it sees, span by span (runs of
+// one triangle along a row; span_shading.hpp). Instances are culled by their boxes
+// against the frustum and, for pinhole views, against a coarse tile buffer filled by
+// the objects around the camera (its room), which hides most of the other rooms.
 #include "sim/renderer.hpp"
 
 #include <algorithm>
@@ -12,6 +15,7 @@
 
 #include "core/error.hpp"
 #include "sim/raster.hpp"
+#include "sim/span_shading.hpp"
 #include "sim/texture.hpp"
 
 namespace tango::sim {
@@ -51,6 +55,8 @@ struct Scratch {
   std::vector<float> key;
   std::vector<std::int32_t> tri;
   std::vector<Vec3f> cam;  // view-space vertices (only ranges of visible instances)
+  std::vector<std::uint32_t> deferred;  // instances drawn after the occluders
+  raster::TileKeys tiles;
 };
 
 Scratch& threadScratch() {
@@ -79,7 +85,8 @@ struct Renderer::Impl {
 
   Impl(const Scene& s, const RenderConfig& c);
 
-  // Rasterizes instances passing `visible` with `view` (a raster::View) into scratch.
+  // Rasterizes the instances `view` (raster::PerspectiveView / TopDownView) can see
+  // (frustum culled, then occlusion culled for the pinhole view) into scratch.
   template <class View>
   void rasterize(const View& view, Scratch& scratch) const;
   // Colour of triangle t at world point p.
@@ -202,8 +209,7 @@ void Renderer::Impl::rasterize(const View& view, Scratch& scratch) const {
   scratch.tri.assign(n, -1);
   if (scratch.cam.size() < verts.size()) scratch.cam.resize(verts.size());
   const bool cull = config.cull_back_faces;
-  for (const Inst& inst : insts) {
-    if (inst.tri_begin == inst.tri_end || !view.boxVisible(inst.box)) continue;
+  auto draw = [&](const Inst& inst) {
     for (std::uint32_t v = inst.vert_begin; v < inst.vert_end; ++v) scratch.cam[v] = view.toView(verts[v]);
     for (std::uint32_t ti = inst.tri_begin; ti < inst.tri_end; ++ti) {
       const Tri& t = tris[ti];
@@ -218,6 +224,26 @@ void Renderer::Impl::rasterize(const View& view, Scratch& scratch) const {
       raster::fillConvex(poly, m, plane, static_cast<std::int32_t>(ti), w, h, scratch.key.data(),
                          scratch.tri.data());
     }
+  };
+  // Pass 1: what surrounds the viewer (its room), the likely occluders. Pass 2: the
+  // rest, skipping objects the coarse tile buffer proves hidden.
+  scratch.deferred.clear();
+  for (std::uint32_t i = 0; i < insts.size(); ++i) {
+    const Inst& inst = insts[i];
+    if (inst.tri_begin == inst.tri_end || !view.boxVisible(inst.box)) continue;
+    if (View::kOcclusionCulling && !view.surrounds(inst.box))
+      scratch.deferred.push_back(i);
+    else
+      draw(inst);
+  }
+  if (scratch.deferred.empty()) return;
+  scratch.tiles.build(scratch.key.data(), w, h);
+  for (std::uint32_t i : scratch.deferred) {
+    int c0, r0, c1, r1;
+    float max_key;
+    if (view.screenBounds(insts[i].box, c0, r0, c1, r1, max_key) && scratch.tiles.hides(c0, r0, c1, r1, max_key))
+      continue;
+    draw(insts[i]);
   }
 }
 
@@ -266,66 +292,6 @@ void Renderer::render(const Pose& pose, const CameraConfig& camera, Observation&
   }
 }
 
-namespace {
-
-// Per-span constants of a procedural texture: texture coordinates s, t are affine in
-// the column along the ray (s = os + z (rs + dus c)), colour = base + pattern * delta
-// (already shaded).
-struct SpanConstants {
-  float os, rs, dus, ot, rt, dut;
-  float base[3], delta[3];
-  std::int32_t id;
-  float max_depth;
-};
-
-// Shades in chunks as structure-of-arrays loops the compiler vectorizes (coordinates,
-// texel indices, pattern, colour); only the two noise-table gathers per pixel are scalar.
-template <SurfaceTexture::Kind K>
-TANGO_SIMD_CLONES void shadeProceduralSpan(const PreparedTexture& tex, const SpanConstants& k, const float* key, int c0, int c1,
-                         std::uint8_t* rgb, float* depth, std::int32_t* ids) {
-  constexpr int kChunk = 64;
-  constexpr int kMask = kNoiseTableSize - 1;
-  alignas(32) float ss[kChunk], ts[kChunk], ns[kChunk], fs[kChunk];
-  alignas(32) std::int32_t fine[kChunk], coarse[kChunk];
-  alignas(32) std::uint8_t col[3][kChunk];
-  const float* table = tex.table;
-  for (int b = c0; b < c1; b += kChunk) {
-    const int n = std::min(kChunk, c1 - b);
-    for (int i = 0; i < n; ++i) {
-      const float z = 1.0f / key[b + i];
-      const float fc = static_cast<float>(b + i);
-      const float s = k.os + z * (k.rs + k.dus * fc);
-      const float t = k.ot + z * (k.rt + k.dut * fc);
-      ss[i] = s;
-      ts[i] = t;
-      const bool in_range = z <= k.max_depth;
-      depth[b + i] = in_range ? z : 0.0f;
-      ids[b + i] = in_range ? k.id : 0;
-      const int i0 = static_cast<int>(s * tex.fine_texels_per_m + tex.offset_s) & kMask;
-      const int j0 = static_cast<int>(t * tex.fine_texels_per_m + tex.offset_t) & kMask;
-      const int i1 = static_cast<int>(t * tex.coarse_texels_per_m + tex.offset_s2) & kMask;
-      const int j1 = static_cast<int>(s * tex.coarse_texels_per_m + tex.offset_t2) & kMask;
-      fine[i] = j0 * kNoiseTableSize + i0;
-      coarse[i] = j1 * kNoiseTableSize + i1;
-    }
-    for (int i = 0; i < n; ++i) ns[i] = 0.55f * table[fine[i]] + 0.45f * table[coarse[i]];
-    for (int i = 0; i < n; ++i) fs[i] = texturePatternFromNoise<K>(tex, ns[i], ss[i], ts[i]);
-    for (int ch = 0; ch < 3; ++ch)
-      for (int i = 0; i < n; ++i) {
-        const float v = k.base[ch] + fs[i] * k.delta[ch];
-        col[ch][i] = static_cast<std::uint8_t>(static_cast<int>((v < 255.0f ? v : 255.0f) + 0.5f));
-      }
-    std::uint8_t* out = rgb + 3 * b;
-    for (int i = 0; i < n; ++i) {
-      out[3 * i] = col[0][i];
-      out[3 * i + 1] = col[1][i];
-      out[3 * i + 2] = col[2][i];
-    }
-  }
-}
-
-}  // namespace
-
 void Renderer::Impl::shadeSpan(const raster::PerspectiveView& view, const Tri& t, const Vec3f& ray_row,
                                const float* key, int c0, int c1, float max_depth, std::uint8_t* rgb, float* depth,
                                std::int32_t* ids) const {
@@ -346,7 +312,7 @@ void Renderer::Impl::shadeSpan(const raster::PerspectiveView& view, const Tri& t
   // Texture plane axes (as in color()): normal x -> (z, y), y -> (x, z), z -> (x, y).
   const int as = t.axis == 0 ? 2 : 0, at = t.axis == 1 ? 2 : 1;
   const float shade = front ? t.shade_front : t.shade_back;
-  SpanConstants k{view.origin[as], ray_row[as], view.ray_du[as], view.origin[at], ray_row[at], view.ray_du[at],
+  raster::SpanConstants k{view.origin[as], ray_row[as], view.ray_du[as], view.origin[at], ray_row[at], view.ray_du[at],
                   {}, {}, inst.id, max_depth};
   for (int ch = 0; ch < 3; ++ch) {
     k.base[ch] = inst.tex.base[ch] * shade;
@@ -354,11 +320,11 @@ void Renderer::Impl::shadeSpan(const raster::PerspectiveView& view, const Tri& t
   }
   using Kind = SurfaceTexture::Kind;
   switch (inst.tex.kind) {
-    case Kind::kStripes: shadeProceduralSpan<Kind::kStripes>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
-    case Kind::kChecker: shadeProceduralSpan<Kind::kChecker>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
-    case Kind::kWood: shadeProceduralSpan<Kind::kWood>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
-    case Kind::kSpots: shadeProceduralSpan<Kind::kSpots>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
-    default: shadeProceduralSpan<Kind::kNoise>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
+    case Kind::kStripes: raster::shadeProceduralSpan<Kind::kStripes>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
+    case Kind::kChecker: raster::shadeProceduralSpan<Kind::kChecker>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
+    case Kind::kWood: raster::shadeProceduralSpan<Kind::kWood>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
+    case Kind::kSpots: raster::shadeProceduralSpan<Kind::kSpots>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
+    default: raster::shadeProceduralSpan<Kind::kNoise>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
   }
 }
 

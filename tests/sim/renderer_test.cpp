@@ -4,10 +4,13 @@
 
 #include <cmath>
 #include <opencv2/core.hpp>
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgproc.hpp>
 #include <numbers>
 #include <thread>
 
 #include "core/error.hpp"
+#include "sim/house_generator.hpp"
 #include "sim/scene_builder.hpp"
 
 namespace tango::sim {
@@ -90,6 +93,32 @@ TEST(Renderer, VertexColoursInterpolateAcrossTheTriangle) {
   const auto top = obs.rgb.at<cv::Vec3b>(30, 160);
   EXPECT_GT(top[2], 230);
   EXPECT_LT(top[0], 20);
+}
+
+TEST(Renderer, ImageTexturesFollowTheUvs) {
+  SceneBuilder b;
+  const auto quad = b.addInstance("picture");
+  // 2 x 2 m facing the camera 1 m ahead: bottom-left, bottom-right, top-right, top-left.
+  b.addQuad(quad, {-1, -0.6f, -1}, {1, -0.6f, -1}, {1, 1.4f, -1}, {-1, 1.4f, -1});
+  b.addBox(b.addInstance("wall"), {-50, -50, -3}, {50, 50, -2.9f});
+  Scene scene = b.build();  // image and uvs are added below: build() validates without them
+  scene.instances[0].texture.kind = SurfaceTexture::Kind::kImage;
+  scene.instances[0].texture.image = 0;
+  scene.vertex_uvs.assign(scene.vertices.size(), Vec2f::Zero());
+  const Vec2f uv[4] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};  // v down: top of the image is the top of the quad
+  for (int i = 0; i < 4; ++i) scene.vertex_uvs[i] = uv[i];
+  cv::Mat image(2, 2, CV_8UC3);
+  image.at<cv::Vec3b>(0, 0) = {255, 0, 0};      // top-left red
+  image.at<cv::Vec3b>(0, 1) = {0, 255, 0};      // top-right green
+  image.at<cv::Vec3b>(1, 0) = {0, 0, 255};      // bottom-left blue
+  image.at<cv::Vec3b>(1, 1) = {255, 255, 255};  // bottom-right white
+  scene.texture_images = {image};
+  const Observation obs = Renderer(scene, RenderConfig{.ambient = 1.0, .diffuse = 0.0}).render(kOrigin, CameraConfig{});
+  EXPECT_EQ(obs.rgb.at<cv::Vec3b>(90, 130), cv::Vec3b(255, 0, 0));
+  EXPECT_EQ(obs.rgb.at<cv::Vec3b>(90, 190), cv::Vec3b(0, 255, 0));
+  EXPECT_EQ(obs.rgb.at<cv::Vec3b>(150, 130), cv::Vec3b(0, 0, 255));
+  EXPECT_EQ(obs.rgb.at<cv::Vec3b>(150, 190), cv::Vec3b(255, 255, 255));
+  EXPECT_EQ(obs.instances.at<std::int32_t>(150, 190), static_cast<std::int32_t>(quad));
 }
 
 TEST(Renderer, BeyondMaxDepthReadsZero) {
@@ -244,6 +273,55 @@ TEST(Renderer, RejectsBadInput) {
   EXPECT_THROW(renderer.renderTopDown(0, 0, 1000, 1, 0.01, 2), Error);  // 100000 columns
   EXPECT_THROW(Renderer(scene, RenderConfig{.ambient = 1.5}), Error);
   EXPECT_THROW(Renderer(Scene{}), Error);  // empty scene
+}
+
+}  // namespace
+}  // namespace tango::sim
+
+namespace tango::sim {
+namespace {
+
+TEST(Renderer, HouseRendersAreDeterministicPerSeed) {
+  const Scene a = generateHouse(11), a2 = generateHouse(11), b = generateHouse(12);
+  const Pose pa{roomCentres(a).front(), 0.4}, pb{roomCentres(b).front(), 0.4};
+  const Observation oa = Renderer(a).render(pa, CameraConfig{}), oa2 = Renderer(a2).render(pa, CameraConfig{});
+  const Observation ob = Renderer(b).render(pb, CameraConfig{});
+  EXPECT_TRUE(sameImage(oa.rgb, oa2.rgb));
+  EXPECT_TRUE(sameImage(oa.depth, oa2.depth));
+  EXPECT_TRUE(sameImage(oa.instances, oa2.instances));
+  EXPECT_FALSE(sameImage(oa.rgb, ob.rgb));
+  // Indoors: every pixel sees something (floor, walls, ceiling) within the depth range.
+  EXPECT_EQ(cv::countNonZero(oa.instances), 320 * 240);
+}
+
+TEST(Renderer, HouseTexturesGiveFeaturesThatMatchAcrossNearbyViews) {
+  const Scene house = generateHouse(5);
+  const Renderer renderer(house);
+  CameraConfig camera;
+  camera.height_m = 1.31;  // map camera
+  const Vec3d c = roomCentres(house).front();
+  const Observation a = renderer.render(Pose{c, 0.2}, camera);
+  const Observation b = renderer.render(Pose{c + Vec3d(0.05, 0, -0.1), 0.25}, camera);
+  auto orb = cv::ORB::create(500);
+  std::vector<cv::KeyPoint> ka, kb;
+  cv::Mat da, db, ga, gb;
+  cv::cvtColor(a.rgb, ga, cv::COLOR_RGB2GRAY);
+  cv::cvtColor(b.rgb, gb, cv::COLOR_RGB2GRAY);
+  orb->detectAndCompute(ga, cv::noArray(), ka, da);
+  orb->detectAndCompute(gb, cv::noArray(), kb, db);
+  EXPECT_GE(ka.size(), 200u);
+  std::vector<cv::DMatch> matches;
+  cv::BFMatcher(cv::NORM_HAMMING, true).match(da, db, matches);
+  // A match is right if both keypoints see the same instance.
+  int good = 0;
+  for (const auto& m : matches) {
+    const cv::Point pa = ka[m.queryIdx].pt, pb = kb[m.trainIdx].pt;
+    if (m.distance < 50 && a.instances.at<std::int32_t>(pa) == b.instances.at<std::int32_t>(pb)) ++good;
+  }
+  // Measured: 57 of 99 cross-checked matches (house 5, 11 cm and 3 degrees apart); the
+  // bounds leave room for texture tuning but fail for flat or aliasing textures.
+  EXPECT_GE(good, 40) << matches.size() << " cross-checked matches";
+  EXPECT_GE(2 * good, static_cast<int>(matches.size()));
 }
 
 }  // namespace
