@@ -1,0 +1,108 @@
+#pragma once
+// Rasterizer internals shared by the renderer's pinhole and top-down views (not part
+// of the public API; tested through sim::Renderer).
+//
+// A view maps world points to "view" coordinates (x, y, depth) where depth >= near is
+// the visible side, projects them to pixel coordinates (u = column, v = row, pixel
+// centres at integers), and gives for a plane n·p = d its "key": a value affine in
+// (u, v) that grows towards the viewer (1/z for the pinhole camera, height for the
+// top-down view), so depth testing and depth recovery need no vertex interpolation.
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "core/camera.hpp"
+#include "core/geometry.hpp"
+
+// Hot loops get an AVX2 clone chosen at load time where the CPU has it (GCC/Clang
+// function multi-versioning on x86-64 Linux); the default build stays baseline x86-64.
+// No FMA in the clone: both versions round identically, so images do not depend on the CPU.
+#if defined(__x86_64__) && defined(__linux__) && (defined(__GNUC__) || defined(__clang__))
+#define TANGO_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define TANGO_SIMD_CLONES
+#endif
+
+namespace tango::sim::raster {
+
+struct KeyPlane {
+  float ku = 0, kv = 0, k0 = 0;  // key(u, v) = ku u + kv v + k0
+};
+
+// Clips triangle `in` (view coordinates) to depth >= near; returns the vertex count
+// of `out` (0, 3 or 4). Cut points are interpolated from the inside vertex, so an edge
+// shared by two triangles is cut at bit-identical points.
+int clipNear(const Vec3f in[3], float near, Vec3f out[4]);
+
+// Fills the pixels whose centres lie in the convex polygon `poly` (n >= 3, either
+// winding) where the plane's key beats `key`, writing key and `tri`. Edges shared by
+// two polygons leave no gaps (exactly antisymmetric edge functions).
+void fillConvex(const Vec2f* poly, int n, const KeyPlane& plane, std::int32_t tri, int width, int height, float* key,
+                std::int32_t* ids);
+
+// Occlusion culling with a coarse buffer: per kTile x kTile pixel tile, the smallest
+// (farthest) key written so far. An object whose nearest possible key is below that
+// of every tile under its screen rectangle is hidden.
+constexpr int kTile = 8;
+struct TileKeys {
+  int tiles_x = 0, tiles_y = 0;
+  std::vector<float> min_key;
+  void build(const float* key, int width, int height);
+  // Hidden: every tile meeting pixels [c0, c1] x [r0, r1] already holds keys > max_key.
+  bool hides(int c0, int r0, int c1, int r1, float max_key) const;
+};
+
+// Pinhole camera (core/camera.hpp) at world_from_camera.
+struct PerspectiveView {
+  static constexpr float kEmptyKey = 0.0f;
+  static constexpr bool kOcclusionCulling = true;
+  PerspectiveView(const Eigen::Isometry3d& world_from_camera, const Intrinsics& k, float near);
+
+  int width = 0, height = 0;
+  Eigen::Matrix3f camera_from_world;
+  Vec3f translation;  // camera_from_world translation
+  Vec3f origin;       // camera centre, world
+  float fx, fy, cx, cy, near;
+  Vec3f ray0, ray_du, ray_dv;  // world direction of the ray with camera z = 1 at (u, v): ray0 + u du + v dv
+
+  Vec3f toView(const Vec3f& p) const { return camera_from_world * p + translation; }
+  // > 0 when the camera is on the front side of the plane n·p = d (0: in the plane).
+  float frontSide(const Vec3f& n, float d) const { return n.dot(origin) - d; }
+  bool keyPlane(const Vec3f& n, float d, KeyPlane& out) const;
+  int clipAndProject(const Vec3f tri[3], Vec2f out[4]) const;
+  bool boxVisible(const Eigen::AlignedBox3f& box) const;
+  // The viewer stands within the box's x-z extent: such objects (the room around the
+  // camera) are drawn first, as occluders.
+  bool surrounds(const Eigen::AlignedBox3f& box) const {
+    return origin.x() >= box.min().x() && origin.x() <= box.max().x() && origin.z() >= box.min().z() &&
+           origin.z() <= box.max().z();
+  }
+  // Pixel rectangle (clamped to the image) and largest key (nearest depth) of the box;
+  // false when part of it lies behind the near plane (no bound: draw it).
+  bool screenBounds(const Eigen::AlignedBox3f& box, int& c0, int& r0, int& c1, int& r1, float& max_key) const;
+};
+
+// Orthographic view from above of [x_min, x_min + width mpp] × [z_min, z_min + height mpp]
+// (rows = +z), keeping geometry below max_height. Key = height y.
+struct TopDownView {
+  static constexpr float kEmptyKey = -std::numeric_limits<float>::infinity();
+  static constexpr bool kOcclusionCulling = false;
+  bool surrounds(const Eigen::AlignedBox3f&) const { return true; }
+  bool screenBounds(const Eigen::AlignedBox3f&, int&, int&, int&, int&, float&) const { return false; }
+  TopDownView(float x_min, float z_min, float metres_per_pixel, float max_height, int width, int height);
+
+  int width = 0, height = 0;
+  float x_min, z_min, mpp, max_height;
+
+  Vec3f toView(const Vec3f& p) const { return {p.x(), p.z(), max_height - p.y()}; }
+  float frontSide(const Vec3f& n, float /*d*/) const { return n.y(); }
+  bool keyPlane(const Vec3f& n, float d, KeyPlane& out) const;
+  int clipAndProject(const Vec3f tri[3], Vec2f out[4]) const;
+  bool boxVisible(const Eigen::AlignedBox3f& box) const;
+  Vec3f worldPoint(int col, int row, float key) const {
+    return {x_min + (static_cast<float>(col) + 0.5f) * mpp, key, z_min + (static_cast<float>(row) + 0.5f) * mpp};
+  }
+};
+
+}  // namespace tango::sim::raster
