@@ -78,6 +78,7 @@ class MeshImportOptions:
     triangulate: bool
     join_identical_vertices: bool
     category_file: str
+    timeout_s: float
     def __init__(self, **kwargs: Any) -> None: ...
     def to_dict(self) -> dict[str, Any]: ...
     @staticmethod

@@ -67,6 +67,7 @@ bool isGeneratedName(const std::string& name, const fs::path& file) {
 void MeshImportOptions::validate() const {
   require(std::isfinite(unit_scale) && unit_scale > 0.0, "mesh_import.unit_scale = {}: expected > 0", unit_scale);
   require(up_axis == "y" || up_axis == "z", "mesh_import.up_axis = '{}': expected y or z", up_axis);
+  require(std::isfinite(timeout_s) && timeout_s > 0.0, "mesh_import.timeout_s = {}: expected > 0", timeout_s);
 }
 
 const std::vector<std::string>& supportedMeshExtensions() {

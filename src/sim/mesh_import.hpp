@@ -23,7 +23,9 @@
 //
 // Errors (tango::Error naming the file): missing file, unsupported extension,
 // unreadable/corrupt/truncated file, no triangles, polygon faces with triangulate
-// off, bad side file (not JSON, not an object of strings).
+// off, bad side file (not JSON, not an object of strings). assimp parses in a forked
+// child process, because on some corrupt files it loops forever or aborts: a parser
+// crash or a run past options.timeout_s is also a tango::Error.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -39,6 +41,7 @@ struct MeshImportOptions {
   bool triangulate = true;              // split polygons into triangles (else polygons are an error)
   bool join_identical_vertices = true;  // merge vertices equal in position, colour and uv
   std::string category_file;            // JSON name → category; "" = <file>.categories.json if present
+  double timeout_s = 600.0;             // the parser (a child process) is stopped after this long
   void validate() const;                // throws tango::Error naming the bad field
   template <class V>
   void visit(V&& v) {
@@ -47,6 +50,7 @@ struct MeshImportOptions {
     v("triangulate", triangulate, "split polygons into triangles");
     v("join_identical_vertices", join_identical_vertices, "merge identical vertices");
     v("category_file", category_file, "JSON side file name -> category; empty = <file>.categories.json if present");
+    v("timeout_s", timeout_s, "seconds before the mesh parser is stopped (corrupt files can make it loop)");
   }
 };
 

@@ -8,12 +8,15 @@
 #include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cmath>
+#include <cstring>
+#include <type_traits>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "sim/isolated_call.hpp"
 
 namespace tango::sim::detail {
 namespace fs = std::filesystem;
@@ -41,13 +44,139 @@ cv::Mat toRgb8(const cv::Mat& bgr_any) {
   return rgb;
 }
 
-// Collects parts depth-first and decodes each referenced texture once.
+// A texture as assimp holds it; decoded in the parent, so the child needs no OpenCV.
+struct TexturePayload {
+  enum Kind : std::uint8_t { kEncoded, kBgra, kFile };
+  std::string ref;    // as the material names it
+  Kind kind = kFile;
+  int width = 0, height = 0;  // kBgra
+  std::string bytes;  // kEncoded: png/jpg bytes; kBgra: texels; kFile: resolved path
+};
+
+struct RawMesh {
+  LoadedMesh mesh;  // part.texture indexes payloads; mesh.textures empty
+  std::vector<TexturePayload> payloads;
+};
+
+// Byte (de)serialisation of RawMesh between the parser process and the caller.
+struct Writer {
+  std::string out;
+  template <class T>
+  void pod(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    out.append(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  void str(const std::string& s) {
+    pod(static_cast<std::uint64_t>(s.size()));
+    out += s;
+  }
+  template <class T>  // T: plain values (std::array, fixed-size Eigen vectors)
+  void vec(const std::vector<T>& v) {
+    pod(static_cast<std::uint64_t>(v.size()));
+    out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+};
+
+struct Reader {
+  const std::string& in;
+  std::size_t at = 0;
+  const char* take(std::size_t n) {
+    require(n <= in.size() - at, "mesh parser reply truncated");
+    at += n;
+    return in.data() + at - n;
+  }
+  template <class T>
+  T pod() {
+    T v;
+    std::memcpy(&v, take(sizeof(T)), sizeof(T));
+    return v;
+  }
+  std::string str() {
+    const auto n = pod<std::uint64_t>();
+    return std::string(take(n), n);
+  }
+  template <class T>
+  std::vector<T> vec() {
+    const auto n = pod<std::uint64_t>();
+    require(n <= (in.size() - at) / sizeof(T), "mesh parser reply truncated");
+    std::vector<T> v(n);
+    std::memcpy(static_cast<void*>(v.data()), take(n * sizeof(T)), n * sizeof(T));
+    return v;
+  }
+};
+
+std::string serialize(const RawMesh& raw) {
+  Writer w;
+  w.pod(static_cast<std::uint64_t>(raw.mesh.parts.size()));
+  for (const auto& p : raw.mesh.parts) {
+    w.str(p.node_name);
+    w.str(p.mesh_name);
+    w.vec(p.positions);
+    w.vec(p.triangles);
+    w.vec(p.colors);
+    w.vec(p.uvs);
+    w.pod(p.diffuse);
+    w.pod(p.texture);
+  }
+  w.pod(static_cast<std::uint64_t>(raw.payloads.size()));
+  for (const auto& t : raw.payloads) {
+    w.str(t.ref);
+    w.pod(t.kind);
+    w.pod(t.width);
+    w.pod(t.height);
+    w.str(t.bytes);
+  }
+  return std::move(w.out);
+}
+
+RawMesh deserialize(const std::string& bytes) {
+  Reader r{bytes};
+  RawMesh raw;
+  raw.mesh.parts.resize(r.pod<std::uint64_t>());
+  for (auto& p : raw.mesh.parts) {
+    p.node_name = r.str();
+    p.mesh_name = r.str();
+    p.positions = r.vec<Vec3f>();
+    p.triangles = r.vec<std::array<std::uint32_t, 3>>();
+    p.colors = r.vec<std::array<std::uint8_t, 3>>();
+    p.uvs = r.vec<Vec2f>();
+    p.diffuse = r.pod<std::array<std::uint8_t, 3>>();
+    p.texture = r.pod<int>();
+  }
+  raw.payloads.resize(r.pod<std::uint64_t>());
+  for (auto& t : raw.payloads) {
+    t.ref = r.str();
+    t.kind = r.pod<TexturePayload::Kind>();
+    t.width = r.pod<int>();
+    t.height = r.pod<int>();
+    t.bytes = r.str();
+  }
+  return raw;
+}
+
+cv::Mat decodeTexture(const TexturePayload& t) {
+  switch (t.kind) {
+    case TexturePayload::kEncoded: {
+      const cv::Mat bytes(1, static_cast<int>(t.bytes.size()), CV_8UC1, const_cast<char*>(t.bytes.data()));
+      const cv::Mat img = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+      require(!img.empty(), "embedded image cannot be decoded");
+      return toRgb8(img);
+    }
+    case TexturePayload::kBgra:
+      require(t.bytes.size() == std::size_t(t.width) * t.height * 4, "embedded raw image has a bad size");
+      return toRgb8(cv::Mat(t.height, t.width, CV_8UC4, const_cast<char*>(t.bytes.data())));
+    case TexturePayload::kFile: return toRgb8(readImage(t.bytes));
+  }
+  fail("unknown texture payload kind {}", static_cast<int>(t.kind));
+}
+
+// Collects parts depth-first and each referenced texture once (as a payload).
 class Flattener {
  public:
   Flattener(const aiScene& scene, const fs::path& file, const MeshImportOptions& options)
       : scene_(scene), file_(file), options_(options) {}
 
-  LoadedMesh run() {
+  RawMesh run() {
     visit(*scene_.mRootNode, aiMatrix4x4());
     return std::move(out_);
   }
@@ -99,14 +228,14 @@ class Flattener {
       }
     }
     if (mesh.mMaterialIndex < scene_.mNumMaterials) readMaterial(*scene_.mMaterials[mesh.mMaterialIndex], part);
-    if (part.texture >= 0 && mesh.HasTextureCoords(0)) {
+    if (part.texture >= 0 && mesh.HasTextureCoords(0)) {  // uvs kept until the parent knows it decodes
       part.uvs.reserve(mesh.mNumVertices);
       for (unsigned i = 0; i < mesh.mNumVertices; ++i)
         part.uvs.emplace_back(mesh.mTextureCoords[0][i].x, mesh.mTextureCoords[0][i].y);
     } else {
       part.texture = -1;  // a texture without uvs cannot be mapped
     }
-    out_.parts.push_back(std::move(part));
+    out_.mesh.parts.push_back(std::move(part));
   }
 
   void readMaterial(const aiMaterial& material, MeshPart& part) {
@@ -120,62 +249,44 @@ class Flattener {
     part.texture = textureIndex(path.C_Str());
   }
 
-  // Index of the decoded texture, -1 (with a warning) if it cannot be read: a mesh whose
-  // texture files were not shipped still imports, with its material colours.
+  // Index of the texture's payload; images are decoded by the parent (decodeTexture).
   int textureIndex(const std::string& ref) {
     if (auto it = texture_of_.find(ref); it != texture_of_.end()) return it->second;
-    cv::Mat rgb;
-    try {
-      rgb = decodeTexture(ref);
-    } catch (const std::exception& e) {
-      spdlog::warn("mesh file '{}': texture '{}' not used: {}", file_.string(), ref, e.what());
+    TexturePayload payload;
+    payload.ref = ref;
+    if (const aiTexture* tex = scene_.GetEmbeddedTexture(ref.c_str())) {
+      const auto* data = reinterpret_cast<const char*>(tex->pcData);
+      if (tex->mHeight == 0) {  // compressed (png, jpg): mWidth bytes
+        payload.kind = TexturePayload::kEncoded;
+        payload.bytes.assign(data, tex->mWidth);
+      } else {  // raw aiTexel rows: b, g, r, a
+        payload.kind = TexturePayload::kBgra;
+        payload.width = static_cast<int>(tex->mWidth);
+        payload.height = static_cast<int>(tex->mHeight);
+        payload.bytes.assign(data, std::size_t{tex->mWidth} * tex->mHeight * 4);
+      }
+    } else {
+      fs::path p(ref);
+      if (p.is_relative()) p = file_.parent_path() / p;
+      payload.kind = TexturePayload::kFile;
+      payload.bytes = p.string();
     }
-    int index = -1;
-    if (!rgb.empty()) {
-      index = static_cast<int>(out_.textures.size());
-      out_.textures.push_back(rgb);
-    }
+    const int index = static_cast<int>(out_.payloads.size());
+    out_.payloads.push_back(std::move(payload));
     texture_of_[ref] = index;
     return index;
-  }
-
-  cv::Mat decodeTexture(const std::string& ref) const {
-    if (const aiTexture* tex = scene_.GetEmbeddedTexture(ref.c_str())) {
-      if (tex->mHeight == 0) {  // compressed (png, jpg): mWidth bytes
-        const cv::Mat bytes(1, static_cast<int>(tex->mWidth), CV_8UC1, const_cast<aiTexel*>(tex->pcData));
-        const cv::Mat img = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
-        require(!img.empty(), "embedded image cannot be decoded");
-        return toRgb8(img);
-      }
-      // Raw aiTexel rows are b, g, r, a.
-      const cv::Mat bgra(static_cast<int>(tex->mHeight), static_cast<int>(tex->mWidth), CV_8UC4,
-                         const_cast<aiTexel*>(tex->pcData));
-      return toRgb8(bgra);
-    }
-    fs::path p(ref);
-    if (p.is_relative()) p = file_.parent_path() / p;
-    return toRgb8(readImage(p));
   }
 
   const aiScene& scene_;
   const fs::path& file_;
   const MeshImportOptions& options_;
-  LoadedMesh out_;
+  RawMesh out_;
   std::map<std::string, int> texture_of_;
 };
 
-}  // namespace
-
-LoadedMesh loadMeshFile(const fs::path& file, const MeshImportOptions& options) {
-  options.validate();
-  require(fs::exists(file), "mesh file '{}' does not exist", file.string());
-  require(fs::is_regular_file(file), "mesh file '{}' is not a regular file", file.string());
+// Runs assimp on the file and flattens its scene (in the parser process).
+RawMesh parseWithAssimp(const fs::path& file, const MeshImportOptions& options) {
   const std::string ext = lowercaseExtension(file);
-  const auto& exts = supportedMeshExtensions();
-  if (std::find(exts.begin(), exts.end(), ext) == exts.end())
-    fail("mesh file '{}': extension '{}' is not supported (expected one of {})", file.string(), ext,
-         fmt::join(exts, ", "));
-
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   unsigned flags = aiProcess_ValidateDataStructure | aiProcess_SortByPType | aiProcess_FlipUVs;
@@ -197,6 +308,44 @@ LoadedMesh loadMeshFile(const fs::path& file, const MeshImportOptions& options) 
   require(!(scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE), "mesh file '{}' is incomplete (corrupt or truncated)",
           file.string());
   return Flattener(*scene, file, options).run();
+}
+
+}  // namespace
+
+LoadedMesh loadMeshFile(const fs::path& file, const MeshImportOptions& options) {
+  options.validate();
+  require(fs::exists(file), "mesh file '{}' does not exist", file.string());
+  require(fs::is_regular_file(file), "mesh file '{}' is not a regular file", file.string());
+  const std::string ext = lowercaseExtension(file);
+  const auto& exts = supportedMeshExtensions();
+  if (std::find(exts.begin(), exts.end(), ext) == exts.end())
+    fail("mesh file '{}': extension '{}' is not supported (expected one of {})", file.string(), ext,
+         fmt::join(exts, ", "));
+
+  // assimp runs in a child process: on some corrupt files it loops forever or aborts.
+  RawMesh raw = deserialize(runIsolated([&] { return serialize(parseWithAssimp(file, options)); },
+                                        options.timeout_s, fmt::format("mesh file '{}'", file.string())));
+  // Decode each texture once; one that cannot be read leaves its parts with their
+  // material colour (a mesh whose texture files were not shipped still imports).
+  std::vector<int> index_of_payload;
+  for (const auto& t : raw.payloads) {
+    int index = -1;
+    try {
+      raw.mesh.textures.push_back(decodeTexture(t));
+      index = static_cast<int>(raw.mesh.textures.size()) - 1;
+    } catch (const std::exception& e) {
+      spdlog::warn("mesh file '{}': texture '{}' not used: {}", file.string(), t.ref, e.what());
+    }
+    index_of_payload.push_back(index);
+  }
+  for (auto& part : raw.mesh.parts) {
+    if (part.texture >= 0) {
+      require(part.texture < static_cast<int>(index_of_payload.size()), "mesh parser reply inconsistent");
+      part.texture = index_of_payload[part.texture];
+    }
+    if (part.texture < 0) part.uvs.clear();
+  }
+  return std::move(raw.mesh);
 }
 
 }  // namespace tango::sim::detail

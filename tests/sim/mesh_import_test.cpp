@@ -280,6 +280,23 @@ TEST(MeshImport, BadFilesAreErrorsNamingTheFile) {
   EXPECT_NE(errorOf([&] { importMesh(dir / "empty.ply"); }).find("empty.ply"), std::string::npos);
 }
 
+TEST(MeshImport, ParserHangsAndAbortsBecomeErrors) {
+  const auto dir = test::tempDir("hang");
+  // assimp 5.2 loops forever on a non-numeric character in a Collada index list.
+  test::writeDae(dir / "full.dae", threeBoxes());
+  std::string dae = test::readBytes(dir / "full.dae");
+  dae.replace(dae.find("<p>0 2 1") + 3, 1, "x");
+  test::writeBytes(dir / "loop.dae", dae);
+  MeshImportOptions options;
+  options.timeout_s = 1.0;
+  EXPECT_NE(errorOf([&] { importMesh(dir / "loop.dae", options); }).find("not finished after 1 s"), std::string::npos);
+  // ... and Debian's build aborts (ai_assert) on a PLY whose vertex list is cut short.
+  test::writePly(dir / "full.ply", threeBoxes());
+  const std::string ply = test::readBytes(dir / "full.ply");
+  test::writeBytes(dir / "cut.ply", ply.substr(0, ply.find("end_header") + 11 + 40));
+  EXPECT_NE(errorOf([&] { importMesh(dir / "cut.ply", options); }).find("cut.ply"), std::string::npos);
+}
+
 TEST(MeshImport, PolygonsWithoutTriangulateAreErrors) {
   const auto dir = test::tempDir("quad");
   test::writeText(dir / "quad.obj", "o q\nv 0 0 0\nv 1 0 0\nv 1 0 1\nv 0 0 1\nf 1 2 3 4\n");
@@ -306,6 +323,9 @@ TEST(MeshImport, BadSideFilesAndOptionsAreErrors) {
   options = {};
   options.up_axis = "x";
   EXPECT_NE(errorOf([&] { importMesh(dir / "room.obj", options); }).find("up_axis"), std::string::npos);
+  options = {};
+  options.timeout_s = -1.0;
+  EXPECT_NE(errorOf([&] { importMesh(dir / "room.obj", options); }).find("timeout_s"), std::string::npos);
   options = {};
   options.unit_scale = 0.0;
   EXPECT_NE(errorOf([&] { importMesh(dir / "room.obj", options); }).find("unit_scale"), std::string::npos);
