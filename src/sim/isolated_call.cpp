@@ -29,9 +29,11 @@ void writeAll(int fd, const std::string& bytes) {
 [[noreturn]] void childMain(int fd, const std::function<std::string()>& work) {
   std::string reply;
   try {
-    reply = "k" + work();
+    reply = "k";
+    reply += work();
   } catch (const std::exception& e) {
-    reply = std::string("e") + e.what();
+    reply = "e";
+    reply += e.what();
   } catch (...) {
     reply = "eunknown exception";
   }
