@@ -1,0 +1,75 @@
+// `tango demo` (what `make demo` runs): a small embedded benchmark end to end —
+// generate houses and teach runs, run RoboHop and TANGO with gt-metric goals on easy and
+// hard starts, print the table, write pictures and one recorded episode.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "command_registry.hpp"
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "eval/evaluation.hpp"
+#include "eval/report.hpp"
+#include "eval/results_store.hpp"
+#include "sim/dataset_maker.hpp"
+
+namespace tango::app {
+namespace {
+
+struct DemoOptions {
+  std::string out = "demo_out";
+  int houses = 6;
+  int episodes_per_house = 2;
+  std::uint64_t seed = 2025;
+  int threads = 0;
+};
+
+void runDemo(const DemoOptions& o) {
+  namespace fs = std::filesystem;
+  const fs::path out = o.out;
+  const fs::path dataset = out / "dataset";
+  if (!fs::exists(dataset / "dataset.json")) {
+    sim::DatasetConfig dc;
+    dc.houses = o.houses;
+    dc.episodes_per_house = o.episodes_per_house;
+    dc.seed = o.seed;
+    dc.validate();
+    std::printf("[1/2] generating %d houses x %d episodes into %s\n", o.houses, o.episodes_per_house,
+                dataset.c_str());
+    std::fflush(stdout);  // before the progress bar on stderr
+    ProgressBar bar(static_cast<std::size_t>(dc.houses) * dc.episodes_per_house, "dataset");
+    sim::makeDataset(dataset, dc, [&] { bar.tick(); });
+  }
+  eval::EvalConfig config = eval::loadEvalConfig("", {});
+  config.controllers = {"robohop", "tango"};
+  config.goal_sources = {"gt-metric"};
+  config.difficulties = {"easy", "hard"};
+  config.record_episodes = 1;
+  config.threads = o.threads;
+  std::printf("[2/2] running robohop and tango (gt-metric goals) on easy and hard starts\n");
+  std::fflush(stdout);
+  const eval::EvalSummary s = eval::evaluateDataset(dataset, out / "eval", config);
+  const auto groups = eval::groupResults(eval::readResults(out / "eval" / "results.jsonl"));
+  std::printf("\n%s\n", eval::summaryMarkdown(groups).c_str());
+  std::printf("%d runs in %.1f s. Outputs:\n", s.runs_total, s.wall_time_s);
+  std::printf("  %s/eval/summary.md, summary.csv   tables\n", out.c_str());
+  std::printf("  %s/eval/summary.png               success-rate bars\n", out.c_str());
+  std::printf("  %s/eval/pictures/<episode>/      top-down trajectory per run\n", out.c_str());
+  std::printf("  %s/eval/recordings/              per-step panels and an MP4 of one episode\n", out.c_str());
+  std::printf("  %s/dataset/                      the generated episodes (teach images, poses)\n", out.c_str());
+}
+
+const CommandRegistrar kRegistrar("demo", [](CLI::App& app) {
+  auto o = std::make_shared<DemoOptions>();
+  auto* demo = app.add_subcommand("demo", "generate a small benchmark and run RoboHop vs TANGO on it");
+  demo->add_option("--out", o->out, "output folder (default demo_out; reruns resume)");
+  demo->add_option("--houses", o->houses, "houses (default 6)")->check(CLI::Range(1, 100));
+  demo->add_option("--episodes-per-house", o->episodes_per_house, "episodes per house (default 2)")
+      ->check(CLI::Range(1, 10));
+  demo->add_option("--seed", o->seed, "dataset seed");
+  demo->add_option("--threads", o->threads, "worker threads (0 = all cores)");
+  demo->callback([o] { runDemo(*o); });
+});
+
+}  // namespace
+}  // namespace tango::app

@@ -1,0 +1,110 @@
+// `tango eval`: run the benchmark and write the paper's tables; `tango eval report DIR`
+// regenerates the tables from results.jsonl.
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "command_registry.hpp"
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "eval/evaluation.hpp"
+#include "eval/report.hpp"
+#include "eval/results_store.hpp"
+#include "sim/dataset_maker.hpp"
+
+namespace tango::app {
+namespace {
+
+struct EvalOptions {
+  std::string dataset, out, config_file;
+  std::optional<int> generate;
+  int episodes_per_house = 3;
+  std::uint64_t seed = 0;
+  std::vector<std::string> controllers, goal_sources, difficulties, goals, overrides;
+  std::optional<int> max_steps, threads, record;
+  std::optional<double> success_distance;
+  std::optional<std::string> perception;
+  bool no_pictures = false, quiet = false;
+};
+
+void runEval(const EvalOptions& o) {
+  require(o.dataset.empty() != !o.generate.has_value(), "give exactly one of --dataset DIR or --generate N");
+  std::vector<std::string> overrides;
+  if (o.perception) overrides.push_back("perception_preset=" + *o.perception);
+  overrides.insert(overrides.end(), o.overrides.begin(), o.overrides.end());
+  eval::EvalConfig config = eval::loadEvalConfig(o.config_file, overrides);
+  if (!o.controllers.empty()) config.controllers = o.controllers;
+  if (!o.goal_sources.empty()) config.goal_sources = o.goal_sources;
+  if (!o.difficulties.empty()) config.difficulties = o.difficulties;
+  if (!o.goals.empty()) config.goals = o.goals;
+  if (o.max_steps) config.max_steps = *o.max_steps;
+  if (o.threads) config.threads = *o.threads;
+  if (o.record) config.record_episodes = *o.record;
+  if (o.success_distance) config.success_distance_m = *o.success_distance;
+  if (o.no_pictures) config.pictures = false;
+  config.validate();
+
+  std::filesystem::path dataset = o.dataset;
+  if (o.generate) {
+    dataset = std::filesystem::path(o.out) / "dataset";
+    if (!std::filesystem::exists(dataset / "dataset.json")) {
+      sim::DatasetConfig dc;
+      dc.houses = *o.generate;
+      dc.episodes_per_house = o.episodes_per_house;
+      dc.seed = o.seed;
+      dc.validate();
+      ProgressBar bar(static_cast<std::size_t>(dc.houses) * dc.episodes_per_house, "dataset", !o.quiet);
+      sim::makeDataset(dataset, dc, [&] { bar.tick(); });
+    }
+  }
+  const eval::EvalSummary s = eval::evaluateDataset(dataset, o.out, config, !o.quiet);
+  std::printf("%d runs (%d resumed from earlier), %d successful, %.1f s\n", s.runs_total, s.runs_skipped,
+              s.successes, s.wall_time_s);
+  std::printf("%s", eval::summaryMarkdown(eval::groupResults(eval::readResults(std::filesystem::path(o.out) /
+                                                                                "results.jsonl")))
+                        .c_str());
+  std::printf("\nwrote %s/{results.jsonl,summary.md,summary.csv,summary.png,pictures/}\n", o.out.c_str());
+}
+
+const CommandRegistrar kRegistrar("eval", [](CLI::App& app) {
+  auto o = std::make_shared<EvalOptions>();
+  auto* eval = app.add_subcommand("eval", "run the benchmark: success rate / SPL tables of the paper");
+  eval->add_option("--dataset", o->dataset, "dataset folder (tango dataset make)");
+  eval->add_option("--generate", o->generate, "generate N houses into OUT/dataset instead")->check(CLI::Range(1, 10000));
+  eval->add_option("--episodes-per-house", o->episodes_per_house, "with --generate (default 3)");
+  eval->add_option("--seed", o->seed, "with --generate: dataset seed (default 0)");
+  eval->add_option("--controllers", o->controllers, "robohop,tango,tango-noswitch")->delimiter(',');
+  eval->add_option("--goal-source", o->goal_sources, "gt-metric,gt-topological,no-gt")->delimiter(',');
+  eval->add_option("--difficulty", o->difficulties, "easy,hard,full")->delimiter(',');
+  eval->add_option("--goals", o->goals, "teach,alt")->delimiter(',');
+  eval->add_option("--max-steps", o->max_steps, "step budget (default 500)");
+  eval->add_option("--success-distance", o->success_distance, "success radius, metres (default 1.0)");
+  eval->add_option("--perception", o->perception, "no-gt perception: gt | classical | dnn (default classical)");
+  eval->add_option("--threads", o->threads, "worker threads (0 = all cores)");
+  eval->add_option("--record", o->record, "record step panels + MP4 for the first N episodes");
+  eval->add_option("--config", o->config_file, "YAML config (e.g. configs/tango.yaml)");
+  eval->add_option("--set", o->overrides, "override a setting: key=value (e.g. tango.kp=0.3)");
+  eval->add_flag("--no-pictures", o->no_pictures, "skip the per-run top-down pictures");
+  eval->add_flag("-q,--quiet", o->quiet, "no progress bar");
+  eval->add_option("--out", o->out, "results folder (resumes if it holds earlier results)");
+
+  auto report_dir = std::make_shared<std::string>();
+  auto* report = eval->add_subcommand("report", "regenerate summary.md/csv/png from DIR/results.jsonl");
+  report->add_option("dir", *report_dir, "results folder")->required();
+  report->callback([report_dir] {
+    eval::writeReport(*report_dir);
+    std::printf("%s", eval::summaryMarkdown(eval::groupResults(
+                          eval::readResults(std::filesystem::path(*report_dir) / "results.jsonl"))).c_str());
+  });
+  eval->callback([o, report] {
+    if (report->parsed()) return;
+    require(!o->out.empty(), "--out DIR is required");
+    runEval(*o);
+  });
+});
+
+}  // namespace
+}  // namespace tango::app

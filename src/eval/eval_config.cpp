@@ -1,0 +1,71 @@
+#include "eval/eval_config.hpp"
+
+#include <algorithm>
+#include <yaml-cpp/yaml.h>
+
+#include "core/error.hpp"
+
+namespace tango::eval {
+namespace {
+
+void requireAllOf(const char* key, const std::vector<std::string>& values, std::initializer_list<const char*> allowed) {
+  require(!values.empty(), "eval.{} is empty: expected at least one value", key);
+  for (const auto& v : values) {
+    const bool ok = std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return v == a; });
+    if (!ok) {
+      std::string list;
+      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      fail("eval.{}: '{}' is not one of {}", key, v, list);
+    }
+  }
+}
+
+}  // namespace
+
+void EvalConfig::validate() const {
+  requireAllOf("controllers", controllers, {"robohop", "tango", "tango-noswitch"});
+  requireAllOf("goal_sources", goal_sources, {"gt-metric", "gt-topological", "no-gt"});
+  requireAllOf("difficulties", difficulties, {"easy", "hard", "full"});
+  requireAllOf("goals", goals, {"teach", "alt"});
+  require(max_steps >= 1 && max_steps <= 100000, "eval.max_steps = {}: expected in [1, 100000]", max_steps);
+  require(success_distance_m > 0 && success_distance_m < 100, "eval.success_distance_m = {}: expected in (0, 100)",
+          success_distance_m);
+  require(threads >= 0 && threads <= 256, "eval.threads = {}: expected in [0, 256]", threads);
+  require(record_episodes >= 0, "eval.record_episodes = {}: expected >= 0", record_episodes);
+  perception::perceptionPreset(perception_preset);  // throws on unknown names
+  perception.validate();
+  tango.validate();
+  robohop.validate();
+  map.validate();
+  topological.validate();
+  gt_metric.validate();
+  render.validate();
+}
+
+EvalConfig loadEvalConfig(const std::string& path, const std::vector<std::string>& overrides) {
+  // The preset decides the perception defaults that the file's `perception:` keys edit,
+  // so find it first (file, then overrides), then apply everything in order.
+  std::string preset = "classical";
+  std::string text;
+  if (!path.empty()) {
+    text = readTextFile(path);
+    try {
+      const YAML::Node root = YAML::Load(text);
+      if (root && root.IsMap() && root["perception_preset"]) preset = root["perception_preset"].as<std::string>();
+    } catch (const YAML::Exception& e) {
+      fail("{}: not valid YAML: {}", path, e.what());
+    }
+  }
+  for (const auto& o : overrides)
+    if (o.rfind("perception_preset=", 0) == 0) preset = o.substr(std::string("perception_preset=").size());
+  EvalConfig config;
+  config.perception_preset = preset;
+  config.perception = perception::perceptionPreset(preset);
+  const FieldList fields = fieldsOf(config);
+  if (!text.empty()) applyYaml(fields, text, path);
+  for (const auto& o : overrides) applyOverride(fields, o);
+  config.validate();
+  return config;
+}
+
+}  // namespace tango::eval

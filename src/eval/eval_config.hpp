@@ -1,0 +1,62 @@
+#pragma once
+// Everything `tango eval` runs with. configs/tango.yaml holds the paper's settings; YAML
+// and `--set key=value` override these defaults (one field list, core/config.hpp).
+#include <string>
+#include <vector>
+
+#include "control/controller_config.hpp"
+#include "perception/perception_config.hpp"
+#include "sim/renderer.hpp"
+#include "topomap/gt_metric.hpp"
+#include "topomap/map_builder.hpp"
+#include "topomap/topological_goal.hpp"
+
+namespace tango::eval {
+
+struct EvalConfig {
+  std::vector<std::string> controllers{"robohop", "tango"};  // robohop | tango | tango-noswitch
+  std::vector<std::string> goal_sources{"gt-metric"};        // gt-metric | gt-topological | no-gt
+  std::vector<std::string> difficulties{"easy", "hard", "full"};
+  std::vector<std::string> goals{"teach"};  // teach | alt (seen-but-unvisited, spec §14.1)
+  int max_steps = 500;
+  double success_distance_m = 1.0;  // geodesic, checked before every step and after the last
+  int threads = 0;                  // 0 = all cores
+  bool pictures = true;             // per-run top-down PNG with the trajectory
+  int record_episodes = 0;          // record per-step panels + MP4 for this many episodes
+  std::string perception_preset = "classical";  // no-gt back-ends: gt | classical | dnn
+  perception::PerceptionConfig perception = perception::perceptionPreset("classical");  // after the preset
+  control::TangoControllerConfig tango;
+  control::RoboHopConfig robohop;
+  topomap::MapBuildConfig map;
+  topomap::TopologicalGoalConfig topological;
+  topomap::GtMetricConfig gt_metric;
+  sim::RenderConfig render;
+
+  void validate() const;
+  template <class V>
+  void visit(V&& v) {
+    v("controllers", controllers, "controllers to run: robohop, tango, tango-noswitch");
+    v("goal_sources", goal_sources, "goal sources: gt-metric, gt-topological, no-gt");
+    v("difficulties", difficulties, "start distances: easy (3 m), hard (5 m), full (teach start)");
+    v("goals", goals, "goal kinds: teach (end of the teach run), alt (seen but unvisited)");
+    v("max_steps", max_steps, "step budget per episode");
+    v("success_distance_m", success_distance_m, "success radius, geodesic metres");
+    v("threads", threads, "worker threads (0 = all cores)");
+    v("pictures", pictures, "write a top-down picture per run");
+    v("record_episodes", record_episodes, "record step panels and an MP4 for this many episodes");
+    v("perception_preset", perception_preset, "no-gt perception preset: gt, classical or dnn");
+    v("perception", perception, "no-gt perception back-ends (edits the preset)");
+    v("tango", tango, "TANGO controller (spec §11)");
+    v("robohop", robohop, "RoboHop controller (spec §12)");
+    v("map", map, "map building for gt-topological and no-gt (spec §7)");
+    v("topological", topological, "localiser and planner (spec §8-9)");
+    v("gt_metric", gt_metric, "gt-metric goal masks (spec §10.1)");
+    v("render", render, "simulator shading");
+  }
+};
+
+// Loads `path` (empty = defaults) and applies `overrides` ("key=value"); the perception
+// preset is applied first so that `perception.*` keys edit it.
+EvalConfig loadEvalConfig(const std::string& path, const std::vector<std::string>& overrides);
+
+}  // namespace tango::eval

@@ -1,0 +1,33 @@
+#pragma once
+// `tango eval`: every run of a dataset (episodes × controllers × goal sources ×
+// difficulties × goal kinds), in parallel over scenes with TBB, appended to
+// OUT/results.jsonl as each finishes (resumable), then the report (report.hpp).
+// Results do not depend on the thread count: each run is deterministic on its own.
+#include <filesystem>
+#include <functional>
+#include <vector>
+
+#include "eval/eval_config.hpp"
+#include "eval/episode_result.hpp"
+#include "sim/episode.hpp"
+
+namespace tango::eval {
+
+struct EvalSummary {
+  int runs_total = 0;    // runs the config asks for
+  int runs_skipped = 0;  // already in results.jsonl (resumed)
+  int runs_done = 0;     // run now
+  int successes = 0;     // among all runs in results.jsonl
+  double wall_time_s = 0;
+};
+
+// The runs of one episode the config asks for (alt-goal runs only where it has one).
+std::vector<RunKey> runKeysFor(const sim::Episode& episode, const EvalConfig& config);
+
+// Runs what is missing from out_dir/results.jsonl and writes the report. The config is
+// stored as out_dir/config.yaml; resuming with a different config is a tango::Error.
+// `stop_after` (tests) stops after that many new runs, as an interruption would.
+EvalSummary evaluateDataset(const std::filesystem::path& dataset_dir, const std::filesystem::path& out_dir,
+                            const EvalConfig& config, bool progress = true, int stop_after = -1);
+
+}  // namespace tango::eval
