@@ -169,6 +169,8 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
             key.goal_source);
   }
   GeodesicCache geodesic(navmesh, goal.position);
+  const std::vector<std::uint32_t> gt_metric_excluded =
+      world_.scene.instancesOfCategories(config_.gt_metric.excluded_categories);
   const auto snap = [&](const Vec3d& p) { return navmesh.snap(p); };
 
   // Controller.
@@ -216,8 +218,12 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
       if (gt_topological) {
         goal_mask = gt_topological->goalMask(obs.instances);
       } else {
-        const topomap::GtMetricView view{obs.instances, obs.depth, intrinsics,
-                                         worldFromCamera(agent.pose(), camera.height_m), agent.pose().position};
+        const topomap::GtMetricView view{obs.instances,
+                                         obs.depth,
+                                         intrinsics,
+                                         worldFromCamera(agent.pose(), camera.height_m),
+                                         agent.pose().position,
+                                         gt_metric_excluded};
         goal_mask = topomap::gtMetricGoalMask(
             view, snap, [&](const Vec3d& p) { return geodesic(p); }, config_.gt_metric);
       }

@@ -69,9 +69,13 @@ void addRoomShell(SceneBuilder& b, house::Rng& rng, const FloorPlan& plan, const
   const auto ceiling = b.addInstance("ceiling", house::categoryTexture(rng, "ceiling"), prefix + "/ceiling");
   b.addHorizontalQuad(ceiling, static_cast<float>(room.x0), static_cast<float>(room.z0), static_cast<float>(room.x1),
                       static_cast<float>(room.z1), static_cast<float>(config.ceiling_height_m), false);
-  const auto wall = b.addInstance("wall", house::categoryTexture(rng, "wall"), prefix + "/wall");
+  // One instance per wall side, as scan annotations (HM3D) segment walls: a whole room's
+  // walls as one instance would make "the farthest pixel of the least-cost segment"
+  // (TANGO's sub-goal) jump to the far side of the room.
+  const auto wall_texture = house::categoryTexture(rng, "wall");
   const double h = house::kWallThickness / 2;
   for (int side = 0; side < 4; ++side) {
+    const auto wall = b.addInstance("wall", wall_texture, fmt::format("{}/wall {}", prefix, side));
     const bool horizontal = side == house::kNorth || side == house::kSouth;
     const double start = horizontal ? room.x0 : room.z0, end = horizontal ? room.x1 : room.z1;
     std::vector<WallOpening> openings;

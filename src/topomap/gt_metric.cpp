@@ -62,7 +62,9 @@ std::vector<InstanceCost> gtMetricInstanceCosts(const GtMetricView& view, const 
   std::vector<InstanceCost> out;
   for (const auto& [id, s] : inst) {
     InstanceCost ic{static_cast<std::uint32_t>(std::max(id, 0)), s.area, 0, kUnknownCost};
-    if (id <= 0 || s.area <= min_area) {  // step 7
+    const bool excluded = std::find(view.excluded_ids.begin(), view.excluded_ids.end(),
+                                    static_cast<std::uint32_t>(std::max(id, 0))) != view.excluded_ids.end();
+    if (id <= 0 || s.area <= min_area || excluded) {  // step 7
       out.push_back(ic);
       continue;
     }

@@ -8,6 +8,7 @@
 #include <functional>
 #include <opencv2/core/mat.hpp>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/camera.hpp"
@@ -23,12 +24,18 @@ struct GtMetricConfig {
   // point (spec §10.1 step 5) up to this slack, so points already on the navmesh (the
   // floor, snapped onto themselves) pass; the reference's strict test rejects them.
   double closer_tolerance_m = 1e-3;
+  // Categories that are never goals: their instances cost 99 (the caller turns them into
+  // GtMetricView::excluded_ids). The reference sets ceilings to 99 only in gt-topological
+  // (spec §10.2) and lets floors be goals; see docs/results.md for why floors are
+  // excluded by default here.
+  std::vector<std::string> excluded_categories{"ceiling", "ceiling lower"};
   void validate() const;
   template <class V>
   void visit(V&& v) {
     v("samples_per_instance", samples_per_instance, "pixels sampled per instance");
     v("min_area_fraction", min_area_fraction, "smallest instance costed, fraction of the image");
     v("closer_tolerance_m", closer_tolerance_m, "slack of the 'snapped point closer' test, metres");
+    v("excluded_categories", excluded_categories, "categories that are never goals (cost 99)");
   }
 };
 
@@ -39,6 +46,7 @@ struct GtMetricView {
   Intrinsics intrinsics;                // of the camera that took them
   Eigen::Isometry3d world_from_camera;  // camera pose (worldFromCamera(pose, height_m))
   Vec3d agent_position;                 // agent base, world
+  std::vector<std::uint32_t> excluded_ids;  // instances that cost 99 (GtMetricConfig::excluded_categories)
 };
 
 using SnapFn = std::function<std::optional<Vec3d>(const Vec3d&)>;  // nearest navigable point

@@ -1,6 +1,8 @@
 // `tango dataset make|check` and `tango scene show`, run as a user would.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -23,7 +25,8 @@ class DatasetCommand : public ::testing::Test {
  protected:
   // One small dataset shared by the tests of this suite (2 houses × 1 episode).
   static void SetUpTestSuite() {
-    dir_ = fs::temp_directory_path() / "tango_tests" / "DatasetCommand" / "ds";
+    // Per process: CTest runs each test of the suite in its own process, in parallel.
+    dir_ = fs::temp_directory_path() / "tango_tests" / "DatasetCommand" / ("ds-" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     made_ = test::runTango("dataset make --houses 2 --episodes-per-house 1 --seed 5 -q --out " + dir_.string());
   }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -18,8 +20,10 @@ namespace fs = std::filesystem;
 // One small dataset for the whole suite: 2 houses x 1 episode.
 const fs::path& dataset() {
   static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / "tango_tests" / "eval_dataset";
-    if (!fs::exists(d / "dataset.json")) {
+    // Per process: CTest runs each test in its own process, in parallel.
+    const fs::path d =
+        fs::temp_directory_path() / "tango_tests" / ("eval_dataset-" + std::to_string(::getpid()));
+    {
       sim::DatasetConfig c;
       c.houses = 2;
       c.episodes_per_house = 1;
