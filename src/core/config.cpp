@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -89,13 +90,17 @@ void applyNode(const FieldList& fields, const YAML::Node& node, const std::strin
 
 void emitYaml(const FieldList& fields, YAML::Emitter& out) {
   out << YAML::BeginMap;
+  // Each key's doc string trails its value ("key: value  # doc"); for a nested struct
+  // it trails the key.
   for (const auto& e : fields.entries) {
-    if (!e.doc.empty()) out << YAML::Comment(e.doc);
-    out << YAML::Key << e.key << YAML::Value;
+    out << YAML::Key << e.key;
     if (e.child) {
+      if (!e.doc.empty()) out << YAML::Comment(e.doc);
+      out << YAML::Value;
       emitYaml(*e.child, out);
       continue;
     }
+    out << YAML::Value;
     std::visit(
         [&](auto* p) {
           using T = std::remove_pointer_t<decltype(p)>;
@@ -105,12 +110,16 @@ void emitYaml(const FieldList& fields, YAML::Emitter& out) {
             for (const auto& x : *p) out << x;
             out << YAML::EndSeq;
           } else if constexpr (std::is_same_v<T, double>) {
-            out << YAML::Precision(17) << *p;
+            // Shortest text that reads back to the same double (fmt), YAML spellings for non-finite.
+            out << (std::isnan(*p) ? std::string(".nan")
+                    : std::isinf(*p) ? std::string(*p > 0 ? ".inf" : "-.inf")
+                                     : fmt::format("{}", *p));
           } else {
             out << *p;
           }
         },
         e.ptr);
+    if (!e.doc.empty()) out << YAML::Comment(e.doc);
   }
   out << YAML::EndMap;
 }

@@ -177,6 +177,7 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
   const bool tango = key.controller != "robohop";
   control::TangoControllerConfig tango_config = config_.tango;
   tango_config.auto_switch = key.controller == "tango";
+  tango_config.bev.camera_height_m = camera.height_m;  // the BEV's floor is where the robot's camera says
   std::optional<control::TangoController> tango_controller;
   std::optional<control::RoboHopController> robohop_controller;
   if (tango)

@@ -1,5 +1,7 @@
 #include "topomap/teach_run.hpp"
 
+#include "sim/dataset.hpp"
+
 #include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
@@ -34,6 +36,14 @@ TeachRun loadTeachRun(const fs::path& dir) {
   TeachRun run;
   run.source = dir.string();
   const fs::path ep = dir / "episode.json";
+  if (fs::exists(ep) && readTextFile(ep.string()).find("\"tango-episode\"") != std::string::npos) {
+    // A benchmark episode folder (sim/dataset.hpp): its own validated loader.
+    const sim::EpisodeFolder folder = sim::loadEpisodeFolder(dir);
+    run.frames = folder.frames;
+    run.camera = folder.episode.teach_camera;
+    run.goal_instance_id = folder.episode.goal_instance_id;
+    return run;
+  }
   if (fs::exists(ep)) {
     nlohmann::json j;
     try {
