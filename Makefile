@@ -28,5 +28,8 @@ demo: deps build
 bench: deps build
 	@bash bench/run_all.sh $(BUILD)
 
+python: configure
+	cmake --build $(BUILD) -j $(JOBS) --target python
+
 clean:
 	rm -rf $(BUILD)

@@ -11,16 +11,22 @@ find_package(pybind11 2.10 CONFIG REQUIRED)
 file(GLOB binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(_tango MODULE NO_EXTRAS ${binding_sources})  # no LTO: CI has 2 cores
 target_include_directories(_tango PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(_tango PRIVATE tango::sim nlohmann_json::nlohmann_json)
+target_link_libraries(_tango PRIVATE tango::eval nlohmann_json::nlohmann_json)
 set(TANGO_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/tango)
 set_target_properties(_tango PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${TANGO_PYTHON_PACKAGE_DIR})
 
 # The pure-Python files sit next to the extension in the build tree, copied at each build.
 file(GLOB package_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tango/*.py
      ${CMAKE_CURRENT_SOURCE_DIR}/tango/*.pyi ${CMAKE_CURRENT_SOURCE_DIR}/tango/py.typed)
-add_custom_command(TARGET _tango POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${package_files} ${TANGO_PYTHON_PACKAGE_DIR}
-  COMMENT "Copying the tango Python package next to _tango")
+set(copied_package_files)
+foreach(file ${package_files})
+  get_filename_component(name ${file} NAME)
+  add_custom_command(OUTPUT ${TANGO_PYTHON_PACKAGE_DIR}/${name}
+    COMMAND ${CMAKE_COMMAND} -E copy ${file} ${TANGO_PYTHON_PACKAGE_DIR}/${name} DEPENDS ${file})
+  list(APPEND copied_package_files ${TANGO_PYTHON_PACKAGE_DIR}/${name})
+endforeach()
+# `make python` / `cmake --build build --target python`: the importable package in the build tree.
+add_custom_target(python ALL DEPENDS _tango ${copied_package_files})
 
 # Debian's interpreter reads /usr/lib/python3/dist-packages (prefix /usr) and
 # <prefix>/lib/python3.X/dist-packages (e.g. /usr/local).

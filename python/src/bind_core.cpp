@@ -9,6 +9,7 @@
 #include "core/camera.hpp"
 #include "core/geometry.hpp"
 #include "core/npy.hpp"
+#include "core/observation.hpp"
 #include "numpy_mat.hpp"
 
 namespace tango::py_bind {
@@ -87,6 +88,29 @@ void bindCore(py::module_& m) {
       .def_readwrite("v_m", &Command::v_m)
       .def_readwrite("yaw_rad", &Command::yaw_rad)
       .def("__repr__", [](const Command& c) { return fmt::format("Command(v_m={}, yaw_rad={})", c.v_m, c.yaw_rad); });
+
+  py::class_<Observation>(m, "Observation",
+                          "One camera frame: rgb (H, W, 3) uint8 RGB, depth (H, W) float32 metres (0 = no hit), "
+                          "instances (H, W) int32 ids (0 = none); depth / instances are None when absent. The "
+                          "constructor copies the arrays; the properties share the frame's memory.")
+      .def(py::init([](const py::array& rgb, const py::object& depth, const py::object& instances) {
+             Observation obs;
+             py::object keep;
+             obs.rgb = matFromArray(rgb, "rgb", &keep).clone();
+             if (!depth.is_none()) obs.depth = matFromArray(depth.cast<py::array>(), "depth", &keep).clone();
+             if (!instances.is_none())
+               obs.instances = matFromArray(instances.cast<py::array>(), "instances", &keep).clone();
+             validateObservation(obs, "Observation");
+             return obs;
+           }),
+           py::arg("rgb"), py::arg("depth") = py::none(), py::arg("instances") = py::none())
+      .def_property_readonly("rgb", [](const Observation& o) { return arrayOrNone(o.rgb); })
+      .def_property_readonly("depth", [](const Observation& o) { return arrayOrNone(o.depth); })
+      .def_property_readonly("instances", [](const Observation& o) { return arrayOrNone(o.instances); })
+      .def("__repr__", [](const Observation& o) {
+        return fmt::format("Observation({}x{}, depth={}, instances={})", o.rgb.cols, o.rgb.rows, !o.depth.empty(),
+                           !o.instances.empty());
+      });
 
   m.def("wrap_angle", &wrapAngle, py::arg("angle_rad"), "Wraps an angle into (-pi, pi].");
   m.def(

@@ -10,4 +10,8 @@ PYBIND11_MODULE(_tango, m) {
   pybind11::register_exception<tango::Error>(m, "Error", PyExc_ValueError);
   tango::py_bind::bindCore(m);
   tango::py_bind::bindSim(m);
+  tango::py_bind::bindPerception(m);
+  tango::py_bind::bindTopomap(m);
+  tango::py_bind::bindControl(m);
+  tango::py_bind::bindEval(m);
 }

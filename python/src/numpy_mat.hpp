@@ -79,4 +79,9 @@ inline py::array arrayFromMat(const cv::Mat& mat) {
                    {row, elem * ch, elem}, owned->data, owner);
 }
 
+// arrayFromMat, or None for an empty Mat.
+inline py::object arrayOrNone(const cv::Mat& mat) {
+  return mat.empty() ? py::object(py::none()) : py::object(arrayFromMat(mat));
+}
+
 }  // namespace tango::py_bind

@@ -1,0 +1,150 @@
+// tango.eval: the simulated world of a scene, the episode runner and dataset evaluation.
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "bindings.hpp"
+#include "config_binding.hpp"
+#include "eval/episode_runner.hpp"
+#include "eval/eval_config.hpp"
+#include "eval/evaluation.hpp"
+#include "eval/run_figure.hpp"
+#include "eval/world.hpp"
+#include "numpy_mat.hpp"
+
+namespace tango::py_bind {
+namespace {
+using namespace tango::eval;
+
+// EpisodeRunner keeps references to what it is given: this holds copies that live as long.
+struct Runner {
+  std::shared_ptr<const World> world;
+  sim::Episode episode;
+  std::vector<Observation> teach;
+  EvalConfig config;
+  std::unique_ptr<EpisodeRunner> runner;
+  std::optional<RunFigureBase> figure;
+};
+
+py::object jsonToPython(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
+
+}  // namespace
+
+void bindEval(py::module_& parent) {
+  py::module_ m = parent.def_submodule("eval", "Simulated worlds, the episode runner and dataset evaluation.");
+
+  bindConfig<EvalConfig>(m, "EvalConfig", "Everything `tango eval` runs with.");
+  m.def("load_eval_config", &loadEvalConfig, py::arg("path") = "", py::arg("overrides") = std::vector<std::string>{},
+        "YAML file (empty = defaults) plus 'key=value' overrides.");
+
+  py::class_<World, std::shared_ptr<World>>(m, "World", "Scene + navmesh + renderer of one scene, built once.")
+      .def(py::init([](sim::Scene scene, const sim::NavMeshConfig& navmesh, const sim::RenderConfig& render) {
+             py::gil_scoped_release release;
+             return std::make_shared<World>(std::move(scene), navmesh, render);
+           }),
+           py::arg("scene"), py::arg("navmesh") = sim::NavMeshConfig{}, py::arg("render") = sim::RenderConfig{})
+      .def_static("of_episode", [](const sim::Episode& e, const sim::RenderConfig& render) {
+                    return std::const_pointer_cast<World>(loadWorld(e, render));
+                  }, py::arg("episode"), py::arg("render") = sim::RenderConfig{},
+                  "The world of an episode's scene (regenerated house or imported mesh).")
+      .def_property_readonly("scene", [](const World& w) -> const sim::Scene& { return w.scene; },
+                             py::return_value_policy::reference_internal)
+      .def_property_readonly("navmesh", [](const World& w) -> const sim::NavMesh& { return w.navmesh; },
+                             py::return_value_policy::reference_internal)
+      .def_property_readonly("renderer", [](const World& w) -> const sim::Renderer& { return w.renderer; },
+                             py::return_value_policy::reference_internal);
+
+  py::enum_<Outcome>(m, "Outcome")
+      .value("SUCCESS", Outcome::kSuccess)
+      .value("EXCEEDED_STEPS", Outcome::kExceededSteps)
+      .value("ERROR", Outcome::kError);
+  py::class_<RunKey>(m, "RunKey", "One run: episode x controller x goal source x difficulty x goal kind.")
+      .def(py::init([](std::string episode_id, std::string controller, std::string goal_source, std::string difficulty,
+                       std::string goals, int max_steps) {
+             return RunKey{std::move(episode_id), std::move(controller), std::move(goal_source), std::move(difficulty),
+                           std::move(goals), max_steps};
+           }),
+           py::arg("episode_id"), py::arg("controller") = "tango", py::arg("goal_source") = "gt-metric",
+           py::arg("difficulty") = "easy", py::arg("goals") = "teach", py::arg("max_steps") = 500)
+      .def_readwrite("episode_id", &RunKey::episode_id)
+      .def_readwrite("controller", &RunKey::controller)
+      .def_readwrite("goal_source", &RunKey::goal_source)
+      .def_readwrite("difficulty", &RunKey::difficulty)
+      .def_readwrite("goals", &RunKey::goals)
+      .def_readwrite("max_steps", &RunKey::max_steps)
+      .def("__str__", &RunKey::str);
+  py::class_<EpisodeResult>(m, "EpisodeResult", "The outcome and metrics of one run.")
+      .def_readonly("key", &EpisodeResult::key)
+      .def_readonly("outcome", &EpisodeResult::outcome)
+      .def_readonly("error", &EpisodeResult::error)
+      .def_readonly("steps", &EpisodeResult::steps)
+      .def_readonly("start_geodesic_m", &EpisodeResult::start_geodesic_m)
+      .def_readonly("final_geodesic_m", &EpisodeResult::final_geodesic_m)
+      .def_readonly("path_length_m", &EpisodeResult::path_length_m)
+      .def_readonly("spl", &EpisodeResult::spl)
+      .def_readonly("collisions", &EpisodeResult::collisions)
+      .def_readonly("fallback_fraction", &EpisodeResult::fallback_fraction)
+      .def_readonly("lost_fraction", &EpisodeResult::lost_fraction)
+      .def_readonly("wall_time_s", &EpisodeResult::wall_time_s)
+      .def_property_readonly("success", &EpisodeResult::success)
+      .def("to_dict", [](const EpisodeResult& r) { return jsonToPython(toJson(r)); }, "The results.jsonl line.");
+
+  py::class_<Runner>(m, "EpisodeRunner", "Runs one episode's runs in its world (spec §1 per-step loop).")
+      .def(py::init([](std::shared_ptr<World> world, sim::Episode episode, std::vector<Observation> teach,
+                       EvalConfig config) {
+             config.validate();
+             auto r = std::make_unique<Runner>();
+             r->world = std::move(world);
+             r->episode = std::move(episode);
+             r->teach = std::move(teach);
+             r->config = std::move(config);
+             r->runner = std::make_unique<EpisodeRunner>(*r->world, r->episode, r->teach, r->config);
+             return r;
+           }),
+           py::arg("world"), py::arg("episode"), py::arg("teach"), py::arg("config") = EvalConfig{})
+      .def(
+          "run",
+          [](Runner& r, const RunKey& key) {
+            RunTrace trace;
+            EpisodeResult result;
+            {
+              py::gil_scoped_release release;
+              result = r.runner->run(key, &trace);
+            }
+            std::vector<std::string> acting;
+            for (auto a : trace.acting) acting.emplace_back(control::toString(a));
+            py::array_t<double> positions({static_cast<py::ssize_t>(trace.positions.size()), py::ssize_t{3}});
+            for (std::size_t i = 0; i < trace.positions.size(); ++i)
+              for (int k = 0; k < 3; ++k) positions.mutable_at(i, k) = trace.positions[i][k];
+            cv::Mat rgb;
+            {
+              py::gil_scoped_release release;
+              if (!r.figure) r.figure = makeRunFigureBase(*r.world, r.episode);
+              cv::cvtColor(drawRunFigure(*r.figure, trace, result), rgb, cv::COLOR_BGR2RGB);
+            }
+            py::dict out;
+            out["result"] = result;
+            out["positions"] = positions;
+            out["acting"] = acting;
+            out["picture"] = arrayFromMat(rgb);
+            return out;
+          },
+          py::arg("key"),
+          "Runs `key` to success or the step budget: {'result': EpisodeResult, 'positions': (steps+1, 3), "
+          "'acting': per-step controller names, 'picture': (H, W, 3) RGB top-down picture of the run}.");
+
+  m.def("run_keys_for", &runKeysFor, py::arg("episode"), py::arg("config"));
+  py::class_<EvalSummary>(m, "EvalSummary")
+      .def_readonly("runs_total", &EvalSummary::runs_total)
+      .def_readonly("runs_skipped", &EvalSummary::runs_skipped)
+      .def_readonly("runs_done", &EvalSummary::runs_done)
+      .def_readonly("successes", &EvalSummary::successes)
+      .def_readonly("wall_time_s", &EvalSummary::wall_time_s);
+  m.def("evaluate_dataset", &evaluateDataset, py::arg("dataset_dir"), py::arg("out_dir"), py::arg("config"),
+        py::arg("progress") = false, py::arg("stop_after") = -1, py::call_guard<py::gil_scoped_release>(),
+        "Every run of a dataset (resumable), results.jsonl and the report in out_dir.");
+}
+
+}  // namespace tango::py_bind
