@@ -6,6 +6,9 @@
 
 #include "bindings.hpp"
 #include "config_binding.hpp"
+#include <opencv2/imgproc.hpp>
+
+#include "core/atomic_file.hpp"
 #include "core/camera.hpp"
 #include "core/geometry.hpp"
 #include "core/npy.hpp"
@@ -132,6 +135,25 @@ void bindCore(py::module_& m) {
         writeNpy(path, matFromArray(array, "write_npy", &keep));
       },
       py::arg("path"), py::arg("array"), "Writes a (H, W) or (H, W, C) array atomically through the C++ writer.");
+
+  m.def(
+      "write_image",
+      [](const std::filesystem::path& path, const py::array& image) {
+        py::object keep;
+        cv::Mat mat = matFromArray(image, "write_image", &keep);
+        if (mat.channels() == 3) cv::cvtColor(mat, mat, cv::COLOR_RGB2BGR);
+        writeImageAtomic(path, mat);
+      },
+      py::arg("path"), py::arg("image"),
+      "Writes an image atomically by extension (.png, .jpg, .tiff); (H, W, 3) arrays are RGB.");
+  m.def(
+      "read_image",
+      [](const std::filesystem::path& path) {
+        cv::Mat mat = readImage(path);
+        if (mat.channels() == 3) cv::cvtColor(mat, mat, cv::COLOR_BGR2RGB);
+        return arrayFromMat(mat);
+      },
+      py::arg("path"), "Reads an image unchanged; 3-channel images come back RGB.");
 
   // Checks of the numpy bridge for the tests (not public API).
   auto testing = m.def_submodule("_testing", "internal checks of the numpy <-> cv::Mat bridge");
