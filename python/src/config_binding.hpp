@@ -9,6 +9,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <type_traits>
@@ -21,8 +22,30 @@ namespace tango::py_bind {
 namespace py = pybind11;
 
 // Python dict → nlohmann::json through the json module (exact for bool/int/float/str/list).
+// tango::Error naming the first NaN / inf number in a (nested) config value.
+inline void requireFiniteNumbers(const py::handle& obj, const std::string& key) {
+  if (py::isinstance<py::float_>(obj)) {
+    const double v = obj.cast<double>();
+    require(std::isfinite(v), "{} = {}: expected a finite number", key, v);
+  } else if (py::isinstance<py::dict>(obj)) {
+    for (const auto& kv : py::reinterpret_borrow<py::dict>(obj)) {
+      const std::string k = py::str(kv.first);
+      requireFiniteNumbers(kv.second, key.empty() ? k : key + "." + k);
+    }
+  } else if (py::isinstance<py::list>(obj) || py::isinstance<py::tuple>(obj)) {
+    for (const auto& item : py::reinterpret_borrow<py::sequence>(obj)) requireFiniteNumbers(item, key + "[]");
+  }
+}
+
+// Values json cannot encode raise tango.Error, as a bad YAML value would.
 inline nlohmann::json jsonFromPython(const py::handle& obj) {
-  const std::string text = py::module_::import("json").attr("dumps")(obj).cast<std::string>();
+  requireFiniteNumbers(obj, "");
+  std::string text;
+  try {
+    text = py::module_::import("json").attr("dumps")(obj).cast<std::string>();
+  } catch (py::error_already_set& e) {
+    fail("config value: {}: expected numbers, strings, bools, lists or dicts", std::string(py::str(e.value())));
+  }
   return nlohmann::json::parse(text);
 }
 

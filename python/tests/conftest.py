@@ -1,0 +1,34 @@
+"""Shared fixtures: one tiny generated house with one episode, built once per session."""
+import os
+import pathlib
+from types import SimpleNamespace
+
+import pytest
+
+import tango
+from tango import sim
+
+HOUSE_SEED = 3
+
+
+@pytest.fixture(scope="session")
+def world():
+    house = sim.HouseConfig(min_rooms=3, max_rooms=3)
+    scene = sim.generate_house(HOUSE_SEED, house)
+    navmesh = sim.NavMesh.build(scene)
+    renderer = sim.Renderer(scene)
+    ref = sim.SceneRef(house_seed=HOUSE_SEED)
+    ref.house = house
+    config = sim.EpisodeConfig(min_start_distance_m=3.0, max_start_distance_m=5.0, min_poses=5)
+    episode = sim.generate_episodes(scene, navmesh, renderer, ref, "h3", 1, 7, config)[0]
+    teach = sim.render_teach_run(renderer, episode)
+    return SimpleNamespace(scene=scene, navmesh=navmesh, renderer=renderer, ref=ref, episode=episode, teach=teach)
+
+
+@pytest.fixture(scope="session")
+def tango_exe():
+    """The `tango` CLI of the same build (ctest sets TANGO_EXE)."""
+    exe = os.environ.get("TANGO_EXE") or str(pathlib.Path(tango.__file__).resolve().parents[2] / "bin" / "tango")
+    if not pathlib.Path(exe).exists():
+        pytest.skip(f"tango CLI not built at {exe}")
+    return exe
