@@ -55,7 +55,7 @@ def run_episode(sim, agent_id, map_dir, goal_node, floor_ids, max_steps=500):  #
         state = agent.state
         rigid = habitat_sim.RigidState(habitat_sim.utils.quat_to_magnum(state.rotation), state.position)
         rigid = vel.integrate_transform(1.0, rigid)
-        end = sim.step_filter(rigid.translation, rigid.translation)  # slide along the navmesh
+        end = sim.step_filter(state.position, rigid.translation)  # slide along the navmesh
         state.position, state.rotation = end, habitat_sim.utils.quat_from_magnum(rigid.rotation)
         agent.set_state(state)
 

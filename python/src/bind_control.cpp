@@ -1,4 +1,5 @@
 // tango.control: the TANGO and RoboHop local controllers, their configs and debug records.
+#include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 

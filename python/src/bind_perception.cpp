@@ -1,5 +1,6 @@
 // tango.perception: segments and the perception back-ends (gt, classical, dnn) behind one
 // factory per component, chosen by PerceptionConfig.
+#include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"

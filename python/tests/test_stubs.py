@@ -23,10 +23,14 @@ def stub_names(path):
             names[node.name] = members
         elif isinstance(node, ast.FunctionDef):
             names[node.name] = None
+        elif isinstance(node, ast.AnnAssign):  # module constants
+            names[node.target.id] = None
     return names
 
 
-@pytest.mark.parametrize("stub, module", [("_tango.pyi", tango._tango), ("sim.pyi", tango.sim)])
+@pytest.mark.parametrize("stub, module", [
+    ("_tango.pyi", tango._tango), ("sim.pyi", tango.sim), ("perception.pyi", tango.perception),
+    ("topomap.pyi", tango.topomap), ("control.pyi", tango.control), ("eval.pyi", tango.eval)])
 def test_stubs_match_the_extension(stub, module):
     stubs = stub_names(STUBS / stub)
     runtime = {n for n in dir(module) if not n.startswith("_") and not type(getattr(module, n)).__name__ == "module"}
