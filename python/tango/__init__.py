@@ -18,4 +18,5 @@ from ._tango import eval  # noqa: A004 (the stage's name)
 for _name in ("sim", "perception", "topomap", "control", "eval"):
     _sys.modules[__name__ + "." + _name] = getattr(_tango, _name)
 
-__all__ = [name for name in dir(_tango) if not name.startswith("_")]
+# `from tango import *` must not shadow the builtin eval().
+__all__ = [name for name in dir(_tango) if not name.startswith("_") and name != "eval"]
