@@ -5,7 +5,8 @@ Same inputs, same process, same controller: a robot-camera view of a generated h
 (depth, gt traversable mask, gt-metric goal mask). The C++ number is
 TangoController.time_steps (a C++ loop of steps over the same arrays, no Python in it);
 the Python numbers time `controller.step(...)` from a Python loop, alone and with the
-debug arrays read back as numpy. Medians of --repetitions runs of --steps steps.
+debug arrays read back as numpy; a 16x12 view shows the absolute per-call cost in
+microseconds. Medians of --repetitions runs of --steps steps.
 
     PYTHONPATH=build/python /usr/bin/python3 bench/python_overhead.py
 """
@@ -54,15 +55,22 @@ def main():
     first = ctl.step(*args)
     print(f"inputs: {depth.shape[1]}x{depth.shape[0]} view, acting {first.acting.name}, "
           f"{len(first.tango.cells)} path cells; {a.repetitions} x {a.steps} steps")
+    # A tiny 16x12 view isolates the per-call cost (argument and result conversion).
+    tiny_cam = tango.CameraConfig(width=16, height=12)
+    tiny_ctl = control.TangoController(control.TangoControllerConfig(), tiny_cam)
+    tiny = tuple(x[::20, ::20].copy() for x in args)
     rows = []
     for _ in range(a.repetitions):  # interleaved so drift hits every variant alike
         rows.append((ctl.time_steps(*args, repeats=a.steps), python_loop(ctl, args, a.steps, False),
-                     python_loop(ctl, args, a.steps, True)))
-    cpp, py, py_read = (statistics.median(r[i] for r in rows) for i in range(3))
-    print(f"{'variant':<34}{'median us/step':>16}{'overhead':>11}")
-    print(f"{'C++ loop (time_steps)':<34}{cpp * 1e6:>16.1f}{'':>11}")
+                     python_loop(ctl, args, a.steps, True), tiny_ctl.time_steps(*tiny, repeats=a.steps * 10),
+                     python_loop(tiny_ctl, tiny, a.steps * 10, False)))
+    cpp, py, py_read, tiny_cpp, tiny_py = (statistics.median(r[i] for r in rows) for i in range(5))
+    print(f"{'variant':<40}{'median us/step':>16}{'overhead':>11}")
+    print(f"{'C++ loop (time_steps)':<40}{cpp * 1e6:>16.1f}{'':>11}")
     for name, t in (("Python step()", py), ("Python step() + read debug arrays", py_read)):
-        print(f"{name:<34}{t * 1e6:>16.1f}{(t / cpp - 1) * 100:>10.1f}%")
+        print(f"{name:<40}{t * 1e6:>16.1f}{(t / cpp - 1) * 100:>10.1f}%")
+    print(f"{'C++ loop, 16x12 view':<40}{tiny_cpp * 1e6:>16.1f}{'':>11}")
+    print(f"{'Python step(), 16x12 view':<40}{tiny_py * 1e6:>16.1f}{(tiny_py - tiny_cpp) * 1e6:>9.1f}us")
 
 
 if __name__ == "__main__":
