@@ -4,7 +4,6 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <chrono>
-#include <nlohmann/json.hpp>
 
 #include "bindings.hpp"
 #include "config_binding.hpp"

@@ -137,22 +137,20 @@ void bindTopomap(py::module_& parent) {
         }
         map.segments = segments;
         const int n = static_cast<int>(segments.size());
+        std::vector<int> first{0};  // node id of (image i, segment s) = first[i] + s
         std::vector<MapEdge> edges;
-        int first = 0;
         for (const auto& s : segments) {
-          for (const MapEdge& e : intraImageEdges(s, first)) edges.push_back(e);
-          first += static_cast<int>(s.size());
+          for (const MapEdge& e : intraImageEdges(s, first.back())) edges.push_back(e);
+          first.push_back(first.back() + static_cast<int>(s.size()));
         }
-        ObjectGraph shape(n, nodesFromSegments(segments), edges);
         for (const auto& [pair, matches] : correspondences) {
           const auto [i, j] = pair;
           require(i >= 0 && i < n && j >= 0 && j < n && i != j,
                   "correspondences ({}, {}): expected two different images in 0..{}", i, j, n - 1);
           for (const auto& [src, dst] : matches) {
-            const int a = shape.nodeOf(i, src), b = shape.nodeOf(j, dst);
-            require(a >= 0 && b >= 0, "correspondence ({}, {}) of images ({}, {}): segment out of range", src, dst,
-                    i, j);
-            edges.push_back({a, b, EdgeKind::kInter});
+            require(src >= 0 && src < first[i + 1] - first[i] && dst >= 0 && dst < first[j + 1] - first[j],
+                    "correspondence ({}, {}) of images ({}, {}): segment out of range", src, dst, i, j);
+            edges.push_back({first[i] + src, first[j] + dst, EdgeKind::kInter});
           }
         }
         map.graph = ObjectGraph(n, nodesFromSegments(segments), std::move(edges));
