@@ -6,9 +6,13 @@
 
 #include "bindings.hpp"
 #include "config_binding.hpp"
+#include <opencv2/imgproc.hpp>
+
+#include "core/atomic_file.hpp"
 #include "core/camera.hpp"
 #include "core/geometry.hpp"
 #include "core/npy.hpp"
+#include "core/observation.hpp"
 #include "numpy_mat.hpp"
 
 namespace tango::py_bind {
@@ -88,6 +92,29 @@ void bindCore(py::module_& m) {
       .def_readwrite("yaw_rad", &Command::yaw_rad)
       .def("__repr__", [](const Command& c) { return fmt::format("Command(v_m={}, yaw_rad={})", c.v_m, c.yaw_rad); });
 
+  py::class_<Observation>(m, "Observation",
+                          "One camera frame: rgb (H, W, 3) uint8 RGB, depth (H, W) float32 metres (0 = no hit), "
+                          "instances (H, W) int32 ids (0 = none); depth / instances are None when absent. The "
+                          "constructor copies the arrays; the properties share the frame's memory.")
+      .def(py::init([](const py::array& rgb, const py::object& depth, const py::object& instances) {
+             Observation obs;
+             py::object keep;
+             obs.rgb = matFromArray(rgb, "rgb", &keep).clone();
+             if (!depth.is_none()) obs.depth = matFromArray(depth.cast<py::array>(), "depth", &keep).clone();
+             if (!instances.is_none())
+               obs.instances = matFromArray(instances.cast<py::array>(), "instances", &keep).clone();
+             validateObservation(obs, "Observation");
+             return obs;
+           }),
+           py::arg("rgb"), py::arg("depth") = py::none(), py::arg("instances") = py::none())
+      .def_property_readonly("rgb", [](const Observation& o) { return arrayOrNone(o.rgb); })
+      .def_property_readonly("depth", [](const Observation& o) { return arrayOrNone(o.depth); })
+      .def_property_readonly("instances", [](const Observation& o) { return arrayOrNone(o.instances); })
+      .def("__repr__", [](const Observation& o) {
+        return fmt::format("Observation({}x{}, depth={}, instances={})", o.rgb.cols, o.rgb.rows, !o.depth.empty(),
+                           !o.instances.empty());
+      });
+
   m.def("wrap_angle", &wrapAngle, py::arg("angle_rad"), "Wraps an angle into (-pi, pi].");
   m.def(
       "world_from_agent", [](const Pose& p) { return Eigen::Matrix4d(worldFromAgent(p).matrix()); }, py::arg("pose"),
@@ -108,6 +135,25 @@ void bindCore(py::module_& m) {
         writeNpy(path, matFromArray(array, "write_npy", &keep));
       },
       py::arg("path"), py::arg("array"), "Writes a (H, W) or (H, W, C) array atomically through the C++ writer.");
+
+  m.def(
+      "write_image",
+      [](const std::filesystem::path& path, const py::array& image) {
+        py::object keep;
+        cv::Mat mat = matFromArray(image, "write_image", &keep);
+        if (mat.channels() == 3) cv::cvtColor(mat, mat, cv::COLOR_RGB2BGR);
+        writeImageAtomic(path, mat);
+      },
+      py::arg("path"), py::arg("image"),
+      "Writes an image atomically by extension (.png, .jpg, .tiff); (H, W, 3) arrays are RGB.");
+  m.def(
+      "read_image",
+      [](const std::filesystem::path& path) {
+        cv::Mat mat = readImage(path);
+        if (mat.channels() == 3) cv::cvtColor(mat, mat, cv::COLOR_BGR2RGB);
+        return arrayFromMat(mat);
+      },
+      py::arg("path"), "Reads an image unchanged; 3-channel images come back RGB.");
 
   // Checks of the numpy bridge for the tests (not public API).
   auto testing = m.def_submodule("_testing", "internal checks of the numpy <-> cv::Mat bridge");
