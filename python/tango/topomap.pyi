@@ -74,6 +74,7 @@ class GtMetricConfig:
     samples_per_instance: int
     min_area_fraction: float
     closer_tolerance_m: float
+    excluded_categories: list[str]
     def to_dict(self) -> dict: ...
     @staticmethod
     def from_dict(values: dict) -> tango.topomap.GtMetricConfig: ...
