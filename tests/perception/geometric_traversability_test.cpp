@@ -113,6 +113,21 @@ TEST(GeometricTraversability, SegmentMajority) {
   EXPECT_EQ(cv::countNonZero(with_box & box), 0);
 }
 
+TEST(GeometricTraversability, MixedSegmentsKeepThePerPixelMask) {
+  // One 4x4 segment, 6 of its 16 pixels floor (fraction 0.375): within 0.35 of the 0.5
+  // majority it straddles the floor edge and keeps the per-pixel mask; with no band it is not floor.
+  cv::Mat mask(4, 4, CV_8UC1, cv::Scalar(0));
+  mask.rowRange(0, 1).setTo(1);
+  mask(cv::Rect(0, 1, 2, 1)).setTo(1);
+  const cv::Mat depth(4, 4, CV_32FC1, cv::Scalar(1.f));
+  Segments segs;
+  segs.width = segs.height = 4;
+  segs.items.push_back(segmentFromMask(cv::Mat(4, 4, CV_8UC1, cv::Scalar(1))));
+  EXPECT_EQ(cv::countNonZero(segmentMajority(mask, depth, segs, 0.5, 0.35)), 6);
+  EXPECT_EQ(cv::countNonZero(segmentMajority(mask, depth, segs, 0.5, 0.0)), 0);
+  EXPECT_EQ(cv::countNonZero(segmentMajority(mask, depth, segs, 0.5, 0.1)), 0);  // 0.375 is 0.125 from 0.5
+}
+
 TEST(GeometricTraversability, Deterministic) {
   CameraConfig camera;
   camera.height_m = 0.43;

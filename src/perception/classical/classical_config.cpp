@@ -60,6 +60,8 @@ void GeometricTraversabilityConfig::validate() const {
           s, ransac_iterations);
   require(finite(segment_majority) && segment_majority >= 0.0 && segment_majority < 1.0,
           "{}.segment_majority = {}: expected in [0, 1)", s, segment_majority);
+  require(finite(segment_mixed_band) && segment_mixed_band >= 0.0 && segment_mixed_band <= 0.5,
+          "{}.segment_mixed_band = {}: expected in [0, 0.5]", s, segment_mixed_band);
 }
 
 void ClassicalConfig::validate() const {

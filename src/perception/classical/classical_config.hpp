@@ -64,6 +64,8 @@ struct GeometricTraversabilityConfig {
   int ransac_iterations = 64;      // plane hypotheses tried
   std::uint64_t seed = 1;          // RANSAC sampling seed (deterministic results)
   double segment_majority = 0.5;   // a segment is floor iff more than this fraction of its pixels is (0 = per pixel)
+  double segment_mixed_band = 0.35;  // segments with a floor fraction within this of segment_majority stay per
+                                    // pixel (they straddle the floor edge; docs/perception.md measures it)
   void validate() const;
   template <class V>
   void visit(V&& v) {
@@ -76,6 +78,7 @@ struct GeometricTraversabilityConfig {
     v("ransac_iterations", ransac_iterations, "plane hypotheses tried");
     v("seed", seed, "RANSAC sampling seed");
     v("segment_majority", segment_majority, "segment is floor above this floor fraction (0 = per pixel)");
+    v("segment_mixed_band", segment_mixed_band, "segments within this of segment_majority keep per-pixel floor");
   }
 };
 

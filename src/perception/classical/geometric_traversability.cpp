@@ -150,7 +150,8 @@ std::optional<GroundPlane> refineGroundPlane(const cv::Mat& depth, const Intrins
   return best;
 }
 
-cv::Mat segmentMajority(const cv::Mat& mask, const cv::Mat& depth, const Segments& segments, double majority) {
+cv::Mat segmentMajority(const cv::Mat& mask, const cv::Mat& depth, const Segments& segments, double majority,
+                        double mixed_band) {
   require(mask.type() == CV_8UC1 && depth.type() == CV_32FC1 && mask.size() == depth.size(),
           "segmentMajority: mask and depth must be CV_8UC1 / CV_32FC1 of one size");
   if (segments.empty()) return mask.clone();
@@ -176,7 +177,9 @@ cv::Mat segmentMajority(const cv::Mat& mask, const cv::Mat& depth, const Segment
     auto* o = out.ptr<std::uint8_t>(r);
     for (int c = 0; c < mask.cols; ++c) {
       if (l[c] < 0 || valid[l[c]] == 0) continue;
-      o[c] = floor[l[c]] > majority * valid[l[c]] ? 1 : 0;
+      const double fraction = static_cast<double>(floor[l[c]]) / valid[l[c]];
+      if (std::abs(fraction - majority) < mixed_band) continue;  // mixed segment: keep the per-pixel mask
+      o[c] = fraction > majority ? 1 : 0;
     }
   }
   return out;
@@ -196,7 +199,7 @@ cv::Mat geometricTraversable(const cv::Mat& depth, const Segments& segments, con
     if (const auto refined = refineGroundPlane(depth, k, plane, config)) plane = *refined;
   const cv::Mat mask = floorMask(depth, k, plane, config.tolerance_m, config.max_range_m);
   if (config.segment_majority <= 0.0 || segments.empty()) return mask;
-  return segmentMajority(mask, depth, segments, config.segment_majority);
+  return segmentMajority(mask, depth, segments, config.segment_majority, config.segment_mixed_band);
 }
 
 std::unique_ptr<Traversability> makeGeometricTraversability(const GeometricTraversabilityConfig& config,

@@ -35,7 +35,10 @@ std::optional<GroundPlane> refineGroundPlane(const cv::Mat& depth, const Intrins
 
 // Sets each segment's pixels (smallest covering segment, as Segments::labelImage) to 1 if more
 // than `majority` of its pixels with depth > 0 are 1 in `mask`, else to 0; other pixels keep `mask`.
-cv::Mat segmentMajority(const cv::Mat& mask, const cv::Mat& depth, const Segments& segments, double majority);
+// Segments whose floor fraction is within `mixed_band` of `majority` (they straddle the floor
+// edge) keep `mask` as well.
+cv::Mat segmentMajority(const cv::Mat& mask, const cv::Mat& depth, const Segments& segments, double majority,
+                        double mixed_band = 0.0);
 
 // The whole back-end as a function. tango::Error on an empty or non-CV_32FC1 depth, NaN /
 // infinite / negative depth, or a depth size other than camera.width × camera.height.
