@@ -74,6 +74,7 @@ class GeometricTraversabilityConfig:
     ransac_iterations: int
     seed: int
     segment_majority: float
+    segment_mixed_band: float
     def to_dict(self) -> dict: ...
     @staticmethod
     def from_dict(values: dict) -> tango.perception.GeometricTraversabilityConfig: ...
