@@ -7,6 +7,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "core/error.hpp"
+#include "sim/observation_panel.hpp"
 
 namespace tango::eval {
 namespace {
@@ -24,23 +25,6 @@ cv::Mat tile(const cv::Mat& bgr, cv::Size size, const std::string& title) {
 }
 
 }  // namespace
-
-cv::Mat colorizeIds(const cv::Mat& ids) {
-  require(ids.type() == CV_32SC1, "colorizeIds: type {}: expected CV_32SC1", ids.type());
-  cv::Mat out(ids.size(), CV_8UC3);
-  for (int r = 0; r < ids.rows; ++r)
-    for (int c = 0; c < ids.cols; ++c) {
-      const int id = ids.at<int>(r, c);
-      if (id <= 0) {
-        out.at<cv::Vec3b>(r, c) = {0, 0, 0};
-        continue;
-      }
-      const std::uint32_t h = static_cast<std::uint32_t>(id) * 2654435761u;
-      out.at<cv::Vec3b>(r, c) = {static_cast<uchar>(64 + (h & 0xbf)), static_cast<uchar>(64 + ((h >> 8) & 0xbf)),
-                                 static_cast<uchar>(64 + ((h >> 16) & 0xbf))};
-    }
-  return out;
-}
 
 cv::Mat colorizeGoalMask(const cv::Mat& goal_mask) {
   require(goal_mask.type() == CV_32FC1, "colorizeGoalMask: type {}: expected CV_32FC1", goal_mask.type());
@@ -77,7 +61,7 @@ cv::Mat composeStepPanel(const StepPanelInputs& in) {
         if (in.traversable.at<uchar>(r, c)) trav.at<cv::Vec3b>(r, c) = trav.at<cv::Vec3b>(r, c) / 2 + cv::Vec3b(0, 127, 0);
   }
   const cv::Mat tiles[6] = {tile(rgb_bgr, size, "rgb"),
-                            tile(in.instances.empty() ? cv::Mat() : colorizeIds(in.instances), size, "segments"),
+                            tile(in.instances.empty() ? cv::Mat() : sim::colorizeInstances(in.instances), size, "segments"),
                             tile(in.goal_mask.empty() ? cv::Mat() : colorizeGoalMask(in.goal_mask), size, "goal mask"),
                             tile(trav, size, "traversable"),
                             tile(in.controller, size, "controller"),

@@ -14,7 +14,7 @@ namespace tango::eval {
 
 struct StepPanelInputs {
   cv::Mat rgb;          // CV_8UC3 RGB
-  cv::Mat instances;    // CV_32SC1 ids or segment labels (-1/0 = none); may be empty
+  cv::Mat instances;    // CV_32SC1 instance ids or segment labels (0 = none); may be empty
   cv::Mat goal_mask;    // CV_32FC1 path-length costs, >= 99 unknown; may be empty
   cv::Mat traversable;  // CV_8UC1 0/1; may be empty
   cv::Mat controller;   // CV_8UC3 BGR controller picture (BEV, path); may be empty
@@ -24,8 +24,6 @@ struct StepPanelInputs {
 // One BGR panel: a 3×2 grid of tiles at the RGB size, with captions.
 cv::Mat composeStepPanel(const StepPanelInputs& inputs);
 
-// Colour-codes ids (0 or negative = black), deterministic per id. BGR.
-cv::Mat colorizeIds(const cv::Mat& ids);
 // Colour-maps a goal mask: low cost bright, >= 99 grey. BGR.
 cv::Mat colorizeGoalMask(const cv::Mat& goal_mask);
 
