@@ -288,7 +288,7 @@ void bindTopomap(py::module_& parent) {
          double camera_height_m, const sim::NavMesh& navmesh, const Vec3d& goal_position, const GtMetricConfig& config) {
         py::object k1, k2;
         const GtMetricView view{matFromArray(instances, "instances", &k1), matFromArray(depth, "depth", &k2),
-                                intrinsics, worldFromCamera(pose, camera_height_m), pose.position};
+                                intrinsics, worldFromCamera(pose, camera_height_m), pose.position, {}};
         py::gil_scoped_release release;
         return gtMetricGoalMask(view, navmesh, goal_position, config);
       },

@@ -10,14 +10,7 @@ namespace {
 
 void requireAllOf(const char* key, const std::vector<std::string>& values, std::initializer_list<const char*> allowed) {
   require(!values.empty(), "eval.{} is empty: expected at least one value", key);
-  for (const auto& v : values) {
-    const bool ok = std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return v == a; });
-    if (!ok) {
-      std::string list;
-      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      fail("eval.{}: '{}' is not one of {}", key, v, list);
-    }
-  }
+  for (const auto& v : values) requireOneOf(fmt::format("eval.{}", key), v, allowed);
 }
 
 }  // namespace

@@ -14,18 +14,10 @@
 namespace tango::perception {
 
 void PerceptionConfig::validate() const {
-  auto oneOf = [](const std::string& key, const std::string& value, std::initializer_list<const char*> allowed) {
-    std::string list;
-    for (const char* a : allowed) {
-      if (value == a) return;
-      list += (list.empty() ? "" : ", ") + std::string(a);
-    }
-    fail("perception.{} = '{}': expected one of {}", key, value, list);
-  };
-  oneOf("segmenter", segmenter, {"gt", "classical", "dnn"});
-  oneOf("matcher", matcher, {"gt", "classical", "dnn"});
-  oneOf("depth", depth, {"sensor", "dnn"});
-  oneOf("traversability", traversability, {"gt", "geometric", "dnn"});
+  requireOneOf("perception.segmenter", segmenter, {"gt", "classical", "dnn"});
+  requireOneOf("perception.matcher", matcher, {"gt", "classical", "dnn"});
+  requireOneOf("perception.depth", depth, {"sensor", "dnn"});
+  requireOneOf("perception.traversability", traversability, {"gt", "geometric", "dnn"});
   gt.validate();
   classical.validate();
   dnn.validate();
