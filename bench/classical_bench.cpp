@@ -7,8 +7,10 @@
 #include <fmt/format.h>
 
 #include <opencv2/core/utility.hpp>
+#include <opencv2/features2d.hpp>
 
 #include "../tests/perception/classical_fixtures.hpp"
+#include "perception/classical/descriptor_knn.hpp"
 #include "perception/classical/feature_matcher.hpp"
 #include "perception/classical/geometric_traversability.hpp"
 #include "perception/classical/graph_segmenter.hpp"
@@ -61,6 +63,39 @@ void BM_MatchPair(benchmark::State& state) {
   state.SetLabel(fmt::format("{} {} segment matches", state.range(0) ? "orb" : "sift", n));
 }
 BENCHMARK(BM_MatchPair)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// Two nearest neighbours both ways for 1000 × 1000 descriptors: tango's one-pass scan
+// against the baseline it replaced, two cv::BFMatcher::knnMatch(k = 2) calls.
+// Arg 0: SIFT-like (128 floats), 1: ORB-like (32 bytes); second arg 1 = BFMatcher.
+cv::Mat knnDescriptors(bool orb, std::uint64_t seed) {
+  cv::Mat m(1000, orb ? 32 : 128, orb ? CV_8UC1 : CV_32FC1);
+  cv::RNG rng(seed);
+  if (orb) {
+    rng.fill(m, cv::RNG::UNIFORM, 0, 256);
+  } else {
+    cv::Mat ints(m.size(), CV_32SC1);
+    rng.fill(ints, cv::RNG::UNIFORM, 0, 256);
+    ints.convertTo(m, CV_32F);
+  }
+  return m;
+}
+
+void BM_TwoNearestBothWays(benchmark::State& state) {
+  const bool orb = state.range(0) != 0, opencv = state.range(1) != 0;
+  const cv::Mat a = knnDescriptors(orb, 1), b = knnDescriptors(orb, 2);
+  const cv::BFMatcher bf(orb ? cv::NORM_HAMMING : cv::NORM_L2);
+  std::vector<std::vector<cv::DMatch>> ab, ba;
+  for (auto _ : state) {
+    if (opencv) {
+      bf.knnMatch(a, b, ab, 2);
+      bf.knnMatch(b, a, ba, 2);
+    } else {
+      benchmark::DoNotOptimize(twoNearestBothWays(a, b));
+    }
+  }
+  state.SetLabel(fmt::format("{} {}", orb ? "orb" : "sift", opencv ? "BFMatcher x2 (baseline)" : "tango one pass"));
+}
+BENCHMARK(BM_TwoNearestBothWays)->Args({0, 1})->Args({0, 0})->Args({1, 1})->Args({1, 0})->Unit(benchmark::kMillisecond);
 
 void BM_GeometricTraversability(benchmark::State& state) {
   const CameraConfig camera;

@@ -14,15 +14,7 @@
 
 #include "core/camera.hpp"
 #include "core/geometry.hpp"
-
-// Hot loops get an AVX2 clone chosen at load time where the CPU has it (GCC/Clang
-// function multi-versioning on x86-64 Linux); the default build stays baseline x86-64.
-// No FMA in the clone: both versions round identically, so images do not depend on the CPU.
-#if defined(__x86_64__) && defined(__linux__) && (defined(__GNUC__) || defined(__clang__))
-#define TANGO_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define TANGO_SIMD_CLONES
-#endif
+#include "core/simd.hpp"  // TANGO_SIMD_CLONES on the hot loops
 
 namespace tango::sim::raster {
 

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.hpp"
+#include "perception/classical/descriptor_knn.hpp"
 
 namespace tango::perception {
 namespace {
@@ -15,19 +16,6 @@ cv::Ptr<cv::Feature2D> makeDetector(const FeatureMatcherConfig& config) {
     return cv::ORB::create(config.max_keypoints, 1.2f, 8, 31, 0, 2, cv::ORB::HARRIS_SCORE, 31,
                            config.orb_fast_threshold);
   return cv::SIFT::create(config.max_keypoints, 3, config.sift_contrast_threshold);
-}
-
-// For each row of `a`, the index of its nearest row in `b` if it passes the ratio test, else -1.
-std::vector<int> ratioNearest(const cv::DescriptorMatcher& matcher, const cv::Mat& a, const cv::Mat& b,
-                              double ratio) {
-  std::vector<std::vector<cv::DMatch>> knn;
-  matcher.knnMatch(a, b, knn, 2);
-  std::vector<int> out(a.rows, -1);
-  for (const auto& m : knn) {
-    if (m.empty()) continue;
-    if (m.size() == 1 || m[0].distance < ratio * m[1].distance) out[m[0].queryIdx] = m[0].trainIdx;
-  }
-  return out;
 }
 
 void checkSegments(const Segments& segments, const KeypointFeatures& features, const char* which) {
@@ -114,15 +102,15 @@ std::vector<PixelMatch> matchKeypoints(const KeypointFeatures& source, const Key
   if (static_cast<int>(source.keypoints.size()) < config.min_inliers ||
       static_cast<int>(target.keypoints.size()) < config.min_inliers)
     return {};
-  const cv::BFMatcher matcher(config.feature == "orb" ? cv::NORM_HAMMING : cv::NORM_L2);
-  const auto forward = ratioNearest(matcher, source.descriptors, target.descriptors, config.ratio);
-  const auto backward = ratioNearest(matcher, target.descriptors, source.descriptors, config.ratio);
+  const TwoNearestBothWays nn = twoNearestBothWays(source.descriptors, target.descriptors);
   std::vector<cv::Point2f> ps, pt;
-  for (std::size_t i = 0; i < forward.size(); ++i) {
-    const int j = forward[i];
-    if (j < 0 || backward[j] != static_cast<int>(i)) continue;  // mutual nearest neighbours only
+  for (std::size_t i = 0; i < nn.forward.size(); ++i) {
+    const TwoNearest& f = nn.forward[i];
+    if (!f.passesRatio(config.ratio)) continue;
+    const TwoNearest& b = nn.backward[f.best];
+    if (!b.passesRatio(config.ratio) || b.best != static_cast<int>(i)) continue;  // mutual nearest neighbours only
     ps.push_back(source.keypoints[i].pt);
-    pt.push_back(target.keypoints[j].pt);
+    pt.push_back(target.keypoints[f.best].pt);
   }
   if (static_cast<int>(ps.size()) < config.min_inliers) return {};
   // RANSAC in OpenCV seeds its own RNG with a constant, so the inlier set is deterministic.

@@ -1,0 +1,101 @@
+#include "perception/classical/descriptor_knn.hpp"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/features2d.hpp>
+
+#include "core/error.hpp"
+
+namespace tango::perception {
+namespace {
+
+// Integer-valued float rows like SIFT's (0..255) or random bytes like ORB's.
+cv::Mat randomDescriptors(int rows, int cols, int type, std::uint64_t seed) {
+  cv::RNG rng(seed);
+  cv::Mat m(rows, cols, type);
+  if (type == CV_32FC1) {
+    cv::Mat ints(rows, cols, CV_32SC1);
+    rng.fill(ints, cv::RNG::UNIFORM, 0, 64);  // a small range makes near-ties common
+    ints.convertTo(m, CV_32F);
+  } else {
+    rng.fill(m, cv::RNG::UNIFORM, 0, 256);
+  }
+  return m;
+}
+
+// The reference: OpenCV's brute-force two nearest neighbours.
+void expectLikeBruteForce(const cv::Mat& a, const cv::Mat& b, const std::vector<TwoNearest>& got) {
+  const cv::BFMatcher bf(a.type() == CV_32FC1 ? cv::NORM_L2 : cv::NORM_HAMMING);
+  std::vector<std::vector<cv::DMatch>> knn;
+  bf.knnMatch(a, b, knn, 2);
+  ASSERT_EQ(got.size(), knn.size());
+  for (std::size_t i = 0; i < knn.size(); ++i) {
+    ASSERT_FALSE(knn[i].empty());
+    EXPECT_NEAR(got[i].d1, knn[i][0].distance, 1e-3) << "row " << i;
+    if (knn[i].size() > 1) {
+      EXPECT_NEAR(got[i].d2, knn[i][1].distance, 1e-3) << "row " << i;
+    }
+    // Where the nearest is unique the index must agree (ties may pick either).
+    if (knn[i].size() == 1 || knn[i][1].distance > knn[i][0].distance + 1e-3) {
+      EXPECT_EQ(got[i].best, knn[i][0].trainIdx) << "row " << i;
+    }
+  }
+}
+
+class DescriptorKnnTest : public ::testing::TestWithParam<std::tuple<int, int, int, int>> {};
+
+TEST_P(DescriptorKnnTest, BothDirectionsEqualBruteForce) {
+  const auto [type, rows_a, rows_b, cols] = GetParam();
+  const cv::Mat a = randomDescriptors(rows_a, cols, type, 1);
+  const cv::Mat b = randomDescriptors(rows_b, cols, type, 2);
+  const TwoNearestBothWays nn = twoNearestBothWays(a, b);
+  expectLikeBruteForce(a, b, nn.forward);
+  expectLikeBruteForce(b, a, nn.backward);
+}
+
+// Sizes that are and are not multiples of the 4×4 tile and of the 8-lane / 8-byte blocks.
+INSTANTIATE_TEST_SUITE_P(Shapes, DescriptorKnnTest,
+                         ::testing::Values(std::tuple{CV_32FC1, 97, 130, 128}, std::tuple{CV_32FC1, 64, 64, 128},
+                                           std::tuple{CV_32FC1, 13, 7, 19}, std::tuple{CV_8UC1, 101, 66, 32},
+                                           std::tuple{CV_8UC1, 20, 20, 61}));
+
+TEST(DescriptorKnn, OneCandidateHasNoSecondAndPassesTheRatio) {
+  const cv::Mat a = randomDescriptors(5, 128, CV_32FC1, 3);
+  const cv::Mat b = randomDescriptors(1, 128, CV_32FC1, 4);
+  const TwoNearestBothWays nn = twoNearestBothWays(a, b);
+  for (const TwoNearest& t : nn.forward) {
+    EXPECT_EQ(t.best, 0);
+    EXPECT_TRUE(std::isinf(t.d2));
+    EXPECT_TRUE(t.passesRatio(0.8));
+  }
+}
+
+TEST(DescriptorKnn, IdenticalRowsAreAtDistanceZeroAndFailTheRatioWhenDuplicated) {
+  cv::Mat a = randomDescriptors(3, 32, CV_8UC1, 5);
+  cv::Mat b;
+  cv::vconcat(a, a.row(1), b);  // row 1 appears twice in b
+  const TwoNearestBothWays nn = twoNearestBothWays(a, b);
+  EXPECT_EQ(nn.forward[0].best, 0);
+  EXPECT_EQ(nn.forward[0].d1, 0.0f);
+  EXPECT_EQ(nn.forward[1].best, 1);  // the lower index of the tie
+  EXPECT_FALSE(nn.forward[1].passesRatio(0.8));
+}
+
+TEST(DescriptorKnn, EmptyInputsGiveNoNeighbours) {
+  const cv::Mat a = randomDescriptors(4, 128, CV_32FC1, 6);
+  const TwoNearestBothWays nn = twoNearestBothWays(a, cv::Mat(0, 128, CV_32FC1));
+  ASSERT_EQ(nn.forward.size(), 4u);
+  EXPECT_TRUE(nn.backward.empty());
+  for (const TwoNearest& t : nn.forward) EXPECT_FALSE(t.passesRatio(0.8));
+}
+
+TEST(DescriptorKnn, MismatchedDescriptorsAreErrors) {
+  const cv::Mat sift = randomDescriptors(4, 128, CV_32FC1, 7);
+  const cv::Mat orb = randomDescriptors(4, 32, CV_8UC1, 8);
+  EXPECT_THROW(twoNearestBothWays(sift, orb), Error);
+  EXPECT_THROW(twoNearestBothWays(sift, randomDescriptors(4, 64, CV_32FC1, 9)), Error);
+  EXPECT_THROW(twoNearestBothWays(cv::Mat(4, 8, CV_64FC1), cv::Mat(4, 8, CV_64FC1)), Error);
+}
+
+}  // namespace
+}  // namespace tango::perception
