@@ -6,7 +6,6 @@
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
-#include <opencv2/core/utility.hpp>
 #include <opencv2/features2d.hpp>
 
 #include "../tests/perception/classical_fixtures.hpp"
@@ -113,9 +112,4 @@ BENCHMARK(BM_GeometricTraversability)->Arg(1)->Arg(0)->Unit(benchmark::kMillisec
 }  // namespace
 }  // namespace tango::perception
 
-int main(int argc, char** argv) {
-  cv::setNumThreads(1);  // one core, as the robot's budget is quoted
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-}
+#include "one_core_main.hpp"

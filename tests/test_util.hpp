@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -21,6 +23,26 @@ inline std::filesystem::path tempDir(const std::string& name) {
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
   return p;
+}
+
+// A fresh folder for fixtures shared by the tests of one process (CTest runs tests in
+// parallel, one process each): <tmp>/tango_tests/<name>-<pid>, removed when the process exits.
+inline const std::filesystem::path& processFixtureDir(const std::string& name) {
+  struct Owned {
+    std::filesystem::path path;
+    ~Owned() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  };
+  static std::map<std::string, Owned> dirs;  // destroyed at exit, after the tests
+  Owned& d = dirs[name];
+  if (d.path.empty()) {
+    d.path = std::filesystem::temp_directory_path() / "tango_tests" / (name + "-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(d.path);
+    std::filesystem::create_directories(d.path);
+  }
+  return d.path;
 }
 
 inline std::string readBytes(const std::filesystem::path& p) {

@@ -102,7 +102,8 @@ json episodeToJson(const Episode& e) {
         {"house_seed", e.scene.house_seed},
         {"house", configToJson(e.scene.house)},
         {"mesh_path", e.scene.mesh_path},
-        {"mesh_import", configToJson(e.scene.mesh_import)}}},
+        {"mesh_import", configToJson(e.scene.mesh_import)},
+        {"fingerprint", fmt::format("{:016x}", e.scene.fingerprint)}}},
       {"navmesh", configToJson(e.navmesh)},
       {"generator_seed", e.seed},
       {"goal",
@@ -131,6 +132,10 @@ Episode episodeFromJson(const json& j, const std::string& origin) {
   r.config(scene, "house", "scene.house", e.scene.house);
   e.scene.mesh_path = r.string(scene, "mesh_path", "scene.mesh_path");
   r.config(scene, "mesh_import", "scene.mesh_import", e.scene.mesh_import);
+  const std::string fp = r.string(scene, "fingerprint", "scene.fingerprint");
+  require(fp.size() == 16 && fp.find_first_not_of("0123456789abcdef") == std::string::npos,
+          "{}: scene.fingerprint = '{}': expected 16 lower-case hex digits", origin, fp);
+  e.scene.fingerprint = std::stoull(fp, nullptr, 16);
   r.config(j, "navmesh", "navmesh", e.navmesh);
   e.seed = r.uint64(j, "generator_seed", "generator_seed");
 

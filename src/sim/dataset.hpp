@@ -1,11 +1,12 @@
 #pragma once
 // The on-disk episode dataset. One folder per episode:
-//   DIR/episode.json          {"format": "tango-episode", "version": 1, ...} (keys below)
+//   DIR/episode.json          {"format": "tango-episode", "version": 2, ...} (keys below)
 //   DIR/images/00000.png      teach RGB, 8-bit, one per teach pose (5-digit index)
 //   DIR/depth/00000.png       teach depth, 16-bit, millimetres (0 = no hit)
 //   DIR/instances/00000.png   teach instance ids, 16-bit (0 = none)
 // episode.json keys: id, scene {kind "house"|"mesh", house_seed, house {...}, mesh_path,
-// mesh_import {...}},
+// mesh_import {...}, fingerprint (Scene::fingerprint, 16 hex digits: loading the episode's
+// scene checks it)},
 // navmesh {...}, generator_seed, goal {instance_id, category, position [x,y,z],
 // object_center [x,y,z]}, teach {camera {...CameraConfig}, poses [{position, yaw_rad}],
 // geodesic_to_goal_m [...]}, robot_camera {...}, starts {easy|hard|full: {index, geodesic_m}},
@@ -25,7 +26,7 @@
 
 namespace tango::sim {
 
-inline constexpr int kEpisodeFormatVersion = 1;
+inline constexpr int kEpisodeFormatVersion = 2;  // 2: scene.fingerprint
 inline constexpr int kDatasetFormatVersion = 1;
 
 // Depth as stored: metres rounded to whole millimetres (0 stays 0, beyond 65.535 m clamps).

@@ -35,6 +35,7 @@ std::vector<std::string> makeHouseEpisodes(const fs::path& dir, std::uint64_t ho
   ref.kind = SceneRef::Kind::kHouse;
   ref.house_seed = house_seed;
   ref.house = config.house;
+  ref.fingerprint = scene.fingerprint();
   const EpisodeSceneContext ctx{scene, navmesh, renderer, ref, label};
   std::vector<Episode> episodes =
       generateEpisodes(ctx, config.episodes_per_house, deriveSeed(house_seed, 1), config.episode);

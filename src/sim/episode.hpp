@@ -83,11 +83,14 @@ struct SceneRef {
   HouseConfig house;             // kHouse
   std::string mesh_path;         // kMesh
   MeshImportOptions mesh_import; // kMesh
+  std::uint64_t fingerprint = 0;  // Scene::fingerprint() when the dataset was made; 0 = not checked
   std::string describe() const;  // "house seed 7" / "mesh 'x.glb'"
 };
 
 // The scene a SceneRef names: generateHouse(house_seed, house) or importMesh(mesh_path,
-// mesh_import); tango::Error from either (naming the file for meshes).
+// mesh_import); tango::Error from either (naming the file for meshes), or when a non-zero
+// `fingerprint` differs from the loaded scene's: the generator or the mesh file changed
+// since the dataset was made, so its images, ids and distances no longer describe it.
 Scene loadScene(const SceneRef& ref);
 
 // A seen-but-unvisited instance of the teach run (spec §14.1) for the alt-goal task.

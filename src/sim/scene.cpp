@@ -36,6 +36,49 @@ void Scene::updateBounds() {
   }
 }
 
+namespace {
+struct Fnv1a {
+  std::uint64_t h = 1469598103934665603ull;
+  void bytes(const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  }
+  template <class T>
+  void vec(const std::vector<T>& v) {
+    const std::uint64_t n = v.size();
+    bytes(&n, sizeof n);
+    if (!v.empty()) bytes(v.data(), v.size() * sizeof(T));
+  }
+  void str(const std::string& s) { vec(std::vector<char>(s.begin(), s.end())); }
+};
+}  // namespace
+
+std::uint64_t Scene::fingerprint() const {
+  Fnv1a f;
+  f.vec(vertices);
+  f.vec(triangles);
+  f.vec(triangle_instance);
+  f.vec(vertex_colors);
+  f.vec(vertex_uvs);
+  for (const Instance& inst : instances) {
+    f.bytes(&inst.id, sizeof inst.id);
+    f.str(inst.category);
+    const SurfaceTexture& t = inst.texture;
+    const auto kind = static_cast<std::uint8_t>(t.kind);
+    f.bytes(&kind, 1);
+    f.bytes(t.base.data(), 3);
+    f.bytes(t.accent.data(), 3);
+    f.bytes(&t.scale_m, sizeof t.scale_m);
+    f.bytes(&t.seed, sizeof t.seed);
+    f.bytes(&t.image, sizeof t.image);
+  }
+  for (const cv::Mat& image : texture_images) {
+    const cv::Mat c = image.isContinuous() ? image : image.clone();
+    f.bytes(c.data, c.total() * c.elemSize());
+  }
+  return f.h;
+}
+
 void Scene::validate() const {
   require(!triangles.empty(), "scene '{}' has no triangles", source);
   require(triangle_instance.size() == triangles.size(), "scene '{}': {} triangle instance ids for {} triangles", source,

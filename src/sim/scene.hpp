@@ -51,6 +51,9 @@ struct Scene {
   Eigen::AlignedBox3f bounds() const;
   // Recomputes every Instance::bounds from its triangles.
   void updateBounds();
+  // 64-bit FNV-1a hash of geometry, instance table and appearance: equal for scenes that
+  // render and navigate identically. Datasets store it to detect a changed generator or mesh.
+  std::uint64_t fingerprint() const;
   // tango::Error if indices are out of range, sizes disagree, values are not finite,
   // an instance id is 0 or duplicated, or a triangle names an unknown instance.
   void validate() const;

@@ -1,11 +1,21 @@
 #include "sim/episode.hpp"
 
+#include "core/error.hpp"
+
 namespace tango::sim {
 
 // Separate from episode.cpp so the pure episode code does not pull in the generator and assimp.
 Scene loadScene(const SceneRef& ref) {
-  if (ref.kind == SceneRef::Kind::kHouse) return generateHouse(ref.house_seed, ref.house);
-  return importMesh(ref.mesh_path, ref.mesh_import);
+  Scene scene =
+      ref.kind == SceneRef::Kind::kHouse ? generateHouse(ref.house_seed, ref.house) : importMesh(ref.mesh_path, ref.mesh_import);
+  if (ref.fingerprint != 0) {
+    const std::uint64_t now = scene.fingerprint();
+    require(now == ref.fingerprint,
+            "{}: the scene differs from the one the dataset was made from (fingerprint {:016x}, now {:016x}): the "
+            "house generator or the mesh file changed since; remake the dataset (tango dataset make)",
+            ref.describe(), ref.fingerprint, now);
+  }
+  return scene;
 }
 
 }  // namespace tango::sim

@@ -1,7 +1,6 @@
 // `tango dataset make|check` and `tango scene show`, run as a user would.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -25,9 +24,7 @@ class DatasetCommand : public ::testing::Test {
  protected:
   // One small dataset shared by the tests of this suite (2 houses × 1 episode).
   static void SetUpTestSuite() {
-    // Per process: CTest runs each test of the suite in its own process, in parallel.
-    dir_ = fs::temp_directory_path() / "tango_tests" / "DatasetCommand" / ("ds-" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
+    dir_ = test::processFixtureDir("DatasetCommand") / "ds";
     made_ = test::runTango("dataset make --houses 2 --episodes-per-house 1 --seed 5 -q --out " + dir_.string());
   }
   static fs::path dir_;

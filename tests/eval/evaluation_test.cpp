@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -20,9 +19,7 @@ namespace fs = std::filesystem;
 // One small dataset for the whole suite: 2 houses x 1 episode.
 const fs::path& dataset() {
   static const fs::path dir = [] {
-    // Per process: CTest runs each test in its own process, in parallel.
-    const fs::path d =
-        fs::temp_directory_path() / "tango_tests" / ("eval_dataset-" + std::to_string(::getpid()));
+    const fs::path d = test::processFixtureDir("eval_dataset") / "dataset";
     {
       sim::DatasetConfig c;
       c.houses = 2;

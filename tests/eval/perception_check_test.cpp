@@ -18,8 +18,10 @@ namespace fs = std::filesystem;
 // One house, one episode, small images: the whole suite stays at a few seconds.
 const fs::path& dataset() {
   static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / "tango_tests" / "perception_check_dataset";
-    if (!fs::exists(d / "dataset.json")) {
+    // Made fresh per process: a folder kept from an earlier build could hold an older
+    // dataset format or generator.
+    const fs::path d = test::processFixtureDir("perception_check_dataset") / "dataset";
+    {
       sim::DatasetConfig c;
       c.houses = 1;
       c.episodes_per_house = 1;

@@ -201,8 +201,8 @@ TEST_F(DamagedEpisode, MissingJson) {
 }
 
 TEST_F(DamagedEpisode, WrongVersionAndFormat) {
-  editJson([](auto& j) { j["version"] = 2; });
-  expectLoadError(dir_, "version = 2: expected 1");
+  editJson([](auto& j) { j["version"] = 1; });
+  expectLoadError(dir_, "version = 1: expected 2");
   editJson([](auto& j) { j["format"] = "habitat"; });
   expectLoadError(dir_, "format = 'habitat': expected 'tango-episode'");
 }
@@ -225,6 +225,10 @@ TEST_F(DamagedEpisode, BadValues) {
   expectLoadError(dir_, "unknown key");
   editJson([](auto& j) { j["goal"]["position"] = {1.0, 2.0}; });
   expectLoadError(dir_, "goal.position");
+  editJson([](auto& j) { j["scene"]["fingerprint"] = "12ab"; });
+  expectLoadError(dir_, "scene.fingerprint = '12ab': expected 16 lower-case hex digits");
+  editJson([](auto& j) { j["scene"].erase("fingerprint"); });
+  expectLoadError(dir_, "missing key 'scene.fingerprint'");
 }
 
 TEST(Dataset, SaveRejectsInconsistentFrames) {

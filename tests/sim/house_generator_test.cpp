@@ -8,6 +8,7 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "sim/episode.hpp"
 
 namespace tango::sim {
 namespace {
@@ -156,6 +157,36 @@ TEST(HouseGenerator, SameSeedGivesTheSameSceneBitForBit) {
     EXPECT_EQ(a.instances[i].texture.base, b.instances[i].texture.base);
   }
   EXPECT_EQ(a.source, "house seed 7");
+  EXPECT_EQ(a.fingerprint(), b.fingerprint());
+}
+
+TEST(HouseGenerator, FingerprintSeesGeometryIdsAndAppearance) {
+  const Scene a = generateHouse(7);
+  Scene moved = a, relabelled = a, recoloured = a;
+  moved.vertices[5].x() += 1e-4f;
+  std::swap(relabelled.triangle_instance.front(), relabelled.triangle_instance.back());
+  recoloured.instances[2].texture.base[0] ^= 1;
+  EXPECT_NE(moved.fingerprint(), a.fingerprint());
+  EXPECT_NE(relabelled.fingerprint(), a.fingerprint());
+  EXPECT_NE(recoloured.fingerprint(), a.fingerprint());
+  EXPECT_NE(generateHouse(8).fingerprint(), a.fingerprint());
+}
+
+TEST(HouseGenerator, LoadSceneRejectsAChangedGenerator) {
+  SceneRef ref;
+  ref.house_seed = 7;
+  ref.fingerprint = generateHouse(7).fingerprint();
+  EXPECT_NO_THROW(loadScene(ref));
+  ref.fingerprint ^= 1;  // as if the dataset had been made by another generator version
+  try {
+    loadScene(ref);
+    FAIL() << "expected tango::Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("differs from the one the dataset was made from"), std::string::npos)
+        << e.what();
+  }
+  ref.fingerprint = 0;  // unchecked
+  EXPECT_NO_THROW(loadScene(ref));
 }
 
 TEST(HouseGenerator, DifferentSeedsGiveDifferentHouses) {

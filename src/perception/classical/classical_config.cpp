@@ -28,7 +28,7 @@ void GraphSegmenterConfig::validate() const {
 
 void FeatureMatcherConfig::validate() const {
   const char* s = "classical.matcher";
-  require(feature == "sift" || feature == "orb", "{}.feature = '{}': expected sift or orb", s, feature);
+  requireOneOf(std::string(s) + ".feature", feature, {"sift", "orb"});
   require(max_keypoints >= 8 && max_keypoints <= 100000, "{}.max_keypoints = {}: expected in [8, 100000]", s,
           max_keypoints);
   require(finite(sift_contrast_threshold) && sift_contrast_threshold > 0.0 && sift_contrast_threshold < 1.0,

@@ -32,16 +32,14 @@ void DepthAnythingConfig::validate() const {
   require(input_height >= 14 && input_height % 14 == 0 && input_width >= 14 && input_width % 14 == 0,
           "perception.dnn.depth_anything.input_height x input_width = {} x {}: expected multiples of 14",
           input_height, input_width);
-  require(output == "metric" || output == "inverse",
-          "perception.dnn.depth_anything.output = '{}': expected metric or inverse", output);
+  requireOneOf("perception.dnn.depth_anything.output", output, {"metric", "inverse"});
   require(std::isfinite(metric_scale) && metric_scale > 0,
           "perception.dnn.depth_anything.metric_scale = {}: expected > 0", metric_scale);
   require(std::isfinite(inverse_scale) && inverse_scale != 0,
           "perception.dnn.depth_anything.inverse_scale = {}: expected finite and nonzero", inverse_scale);
   require(std::isfinite(inverse_shift), "perception.dnn.depth_anything.inverse_shift = {}: expected finite",
           inverse_shift);
-  require(resize == "nearest" || resize == "bilinear",
-          "perception.dnn.depth_anything.resize = '{}': expected nearest or bilinear", resize);
+  requireOneOf("perception.dnn.depth_anything.resize", resize, {"nearest", "bilinear"});
 }
 
 void ClipConfig::validate() const {
