@@ -64,7 +64,8 @@ cv::Mat composeStepPanel(const StepPanelInputs& in) {
                             tile(in.instances.empty() ? cv::Mat() : sim::colorizeInstances(in.instances), size, "segments"),
                             tile(in.goal_mask.empty() ? cv::Mat() : colorizeGoalMask(in.goal_mask), size, "goal mask"),
                             tile(trav, size, "traversable"),
-                            tile(in.controller, size, "controller"),
+                            // The controller picture carries its own caption (acting controller, command).
+                            tile(in.controller, size, in.controller.empty() ? "controller" : ""),
                             tile(cv::Mat(), size, "")};
   cv::Mat top, bottom, panel;
   cv::hconcat(std::vector<cv::Mat>{tiles[0], tiles[1], tiles[2]}, top);
