@@ -24,11 +24,25 @@ struct DemoOptions {
   int threads = 0;
 };
 
+namespace fs = std::filesystem;
+
+// Removes an earlier demo's `dir` so every run is fresh: a dataset or results kept from
+// another tango version or other options would be reused silently. Only folders that
+// hold one of `marks` (what the demo writes there) are removed.
+void clearEarlierOutput(const fs::path& dir, std::initializer_list<const char*> marks) {
+  if (!fs::exists(dir)) return;
+  bool ours = fs::is_directory(dir) && fs::is_empty(dir);
+  for (const char* m : marks) ours = ours || fs::exists(dir / m);
+  require(ours, "demo output '{}' exists and is not an earlier demo's: choose another --out", dir.string());
+  fs::remove_all(dir);
+}
+
 void runDemo(const DemoOptions& o) {
-  namespace fs = std::filesystem;
   const fs::path out = o.out;
   const fs::path dataset = out / "dataset";
-  if (!fs::exists(dataset / "dataset.json")) {
+  clearEarlierOutput(dataset, {"dataset.json"});
+  clearEarlierOutput(out / "eval", {"results.jsonl", "config.yaml"});
+  {
     sim::DatasetConfig dc;
     dc.houses = o.houses;
     dc.episodes_per_house = o.episodes_per_house;
@@ -62,7 +76,7 @@ void runDemo(const DemoOptions& o) {
 const CommandRegistrar kRegistrar("demo", [](CLI::App& app) {
   auto o = std::make_shared<DemoOptions>();
   auto* demo = app.add_subcommand("demo", "generate a small benchmark and run RoboHop vs TANGO on it");
-  demo->add_option("--out", o->out, "output folder (default demo_out; reruns resume)");
+  demo->add_option("--out", o->out, "output folder (default demo_out; a rerun replaces the earlier demo's dataset/ and eval/)");
   demo->add_option("--houses", o->houses, "houses (default 6)")->check(CLI::Range(1, 100));
   demo->add_option("--episodes-per-house", o->episodes_per_house, "episodes per house (default 2)")
       ->check(CLI::Range(1, 10));

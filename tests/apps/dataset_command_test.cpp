@@ -1,7 +1,6 @@
 // `tango dataset make|check` and `tango scene show`, run as a user would.
 #include <gtest/gtest.h>
 
-
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
