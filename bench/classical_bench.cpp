@@ -67,16 +67,7 @@ BENCHMARK(BM_MatchPair)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 // against the baseline it replaced, two cv::BFMatcher::knnMatch(k = 2) calls.
 // Arg 0: SIFT-like (128 floats), 1: ORB-like (32 bytes); second arg 1 = BFMatcher.
 cv::Mat knnDescriptors(bool orb, std::uint64_t seed) {
-  cv::Mat m(1000, orb ? 32 : 128, orb ? CV_8UC1 : CV_32FC1);
-  cv::RNG rng(seed);
-  if (orb) {
-    rng.fill(m, cv::RNG::UNIFORM, 0, 256);
-  } else {
-    cv::Mat ints(m.size(), CV_32SC1);
-    rng.fill(ints, cv::RNG::UNIFORM, 0, 256);
-    ints.convertTo(m, CV_32F);
-  }
-  return m;
+  return orb ? test::randomDescriptors(1000, 32, CV_8UC1, seed) : test::randomDescriptors(1000, 128, CV_32FC1, seed);
 }
 
 void BM_TwoNearestBothWays(benchmark::State& state) {

@@ -6,7 +6,6 @@
 // check shortcut: max_steps = kSteps and a success radius of 0).
 #include <benchmark/benchmark.h>
 
-
 #include "eval/episode_runner.hpp"
 #include "sim/episode_generator.hpp"
 #include "sim/house_generator.hpp"

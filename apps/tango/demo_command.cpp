@@ -42,18 +42,16 @@ void runDemo(const DemoOptions& o) {
   const fs::path dataset = out / "dataset";
   clearEarlierOutput(dataset, {"dataset.json"});
   clearEarlierOutput(out / "eval", {"results.jsonl", "config.yaml"});
-  {
-    sim::DatasetConfig dc;
-    dc.houses = o.houses;
-    dc.episodes_per_house = o.episodes_per_house;
-    dc.seed = o.seed;
-    dc.validate();
-    std::printf("[1/2] generating %d houses x %d episodes into %s\n", o.houses, o.episodes_per_house,
-                dataset.c_str());
-    std::fflush(stdout);  // before the progress bar on stderr
-    ProgressBar bar(static_cast<std::size_t>(dc.houses) * dc.episodes_per_house, "dataset");
-    sim::makeDataset(dataset, dc, [&] { bar.tick(); });
-  }
+  sim::DatasetConfig dc;
+  dc.houses = o.houses;
+  dc.episodes_per_house = o.episodes_per_house;
+  dc.seed = o.seed;
+  dc.validate();
+  std::printf("[1/2] generating %d houses x %d episodes into %s\n", o.houses, o.episodes_per_house,
+              dataset.c_str());
+  std::fflush(stdout);  // before the progress bar on stderr
+  ProgressBar bar(static_cast<std::size_t>(dc.houses) * dc.episodes_per_house, "dataset");
+  sim::makeDataset(dataset, dc, [&] { bar.tick(); });
   eval::EvalConfig config = eval::loadEvalConfig("", {});
   config.controllers = {"robohop", "tango"};
   config.goal_sources = {"gt-metric"};

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/hash.hpp"
 
 namespace tango::sim {
 
@@ -37,46 +38,37 @@ void Scene::updateBounds() {
 }
 
 namespace {
-struct Fnv1a {
-  std::uint64_t h = 1469598103934665603ull;
-  void bytes(const void* data, std::size_t n) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
-  }
-  template <class T>
-  void vec(const std::vector<T>& v) {
-    const std::uint64_t n = v.size();
-    bytes(&n, sizeof n);
-    if (!v.empty()) bytes(v.data(), v.size() * sizeof(T));
-  }
-  void str(const std::string& s) { vec(std::vector<char>(s.begin(), s.end())); }
-};
+// Length-prefixed, so that moving bytes from one array to the next changes the hash.
+void addSized(Fnv1a64& f, const void* data, std::size_t n, std::size_t element_size) {
+  const std::uint64_t count = n;
+  f.add(&count, sizeof count).add(data, n * element_size);
+}
+template <class T>
+void addVector(Fnv1a64& f, const std::vector<T>& v) {
+  addSized(f, v.data(), v.size(), sizeof(T));
+}
 }  // namespace
 
 std::uint64_t Scene::fingerprint() const {
-  Fnv1a f;
-  f.vec(vertices);
-  f.vec(triangles);
-  f.vec(triangle_instance);
-  f.vec(vertex_colors);
-  f.vec(vertex_uvs);
+  Fnv1a64 f;
+  addVector(f, vertices);
+  addVector(f, triangles);
+  addVector(f, triangle_instance);
+  addVector(f, vertex_colors);
+  addVector(f, vertex_uvs);
   for (const Instance& inst : instances) {
-    f.bytes(&inst.id, sizeof inst.id);
-    f.str(inst.category);
+    f.add(&inst.id, sizeof inst.id);
+    addSized(f, inst.category.data(), inst.category.size(), 1);
     const SurfaceTexture& t = inst.texture;
     const auto kind = static_cast<std::uint8_t>(t.kind);
-    f.bytes(&kind, 1);
-    f.bytes(t.base.data(), 3);
-    f.bytes(t.accent.data(), 3);
-    f.bytes(&t.scale_m, sizeof t.scale_m);
-    f.bytes(&t.seed, sizeof t.seed);
-    f.bytes(&t.image, sizeof t.image);
+    f.add(&kind, 1).add(t.base.data(), 3).add(t.accent.data(), 3);
+    f.add(&t.scale_m, sizeof t.scale_m).add(&t.seed, sizeof t.seed).add(&t.image, sizeof t.image);
   }
   for (const cv::Mat& image : texture_images) {
     const cv::Mat c = image.isContinuous() ? image : image.clone();
-    f.bytes(c.data, c.total() * c.elemSize());
+    f.add(c.data, c.total() * c.elemSize());
   }
-  return f.h;
+  return f.value();
 }
 
 void Scene::validate() const {

@@ -10,17 +10,12 @@
 #include "core/atomic_file.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/hash.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace tango::topomap {
-
-std::uint64_t fnv1a64(const std::string& bytes) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
 
 std::vector<std::uint32_t> encodeRle(const cv::Mat& mask) {
   require(mask.type() == CV_8UC1, "rle: mask type {}: expected CV_8UC1", mask.type());

@@ -27,7 +27,4 @@ TopoMap loadMap(const std::filesystem::path& dir);
 std::vector<std::uint32_t> encodeRle(const cv::Mat& mask);
 cv::Mat decodeRle(const std::vector<std::uint32_t>& counts, int rows, int cols);
 
-// FNV-1a 64-bit hash of bytes (the map's file checksums).
-std::uint64_t fnv1a64(const std::string& bytes);
-
 }  // namespace tango::topomap

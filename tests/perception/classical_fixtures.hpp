@@ -17,6 +17,21 @@ struct SyntheticScene {
   std::vector<cv::Rect> rects;
 };
 
+// Random descriptors: integer-valued floats in [0, max_value) like SIFT's (CV_32FC1), or
+// random bytes like ORB's (CV_8UC1).
+inline cv::Mat randomDescriptors(int rows, int cols, int type, std::uint64_t seed, int max_value = 256) {
+  cv::RNG rng(seed);
+  cv::Mat m(rows, cols, type);
+  if (type == CV_32FC1) {
+    cv::Mat ints(rows, cols, CV_32SC1);
+    rng.fill(ints, cv::RNG::UNIFORM, 0, max_value);
+    ints.convertTo(m, CV_32F);
+  } else {
+    rng.fill(m, cv::RNG::UNIFORM, 0, 256);
+  }
+  return m;
+}
+
 // Noise of standard deviation `sigma` (grey levels), smoothed over ~`blur_px` pixels, on `base`.
 inline cv::Mat texturedFill(cv::Size size, cv::Scalar base, double sigma, double blur_px, std::uint64_t seed) {
   cv::RNG rng(seed);

@@ -5,22 +5,14 @@
 #include <opencv2/features2d.hpp>
 
 #include "core/error.hpp"
+#include "perception/classical_fixtures.hpp"
 
 namespace tango::perception {
 namespace {
 
-// Integer-valued float rows like SIFT's (0..255) or random bytes like ORB's.
+// SIFT-like values below 64 (a small range makes near-ties common) or ORB-like bytes.
 cv::Mat randomDescriptors(int rows, int cols, int type, std::uint64_t seed) {
-  cv::RNG rng(seed);
-  cv::Mat m(rows, cols, type);
-  if (type == CV_32FC1) {
-    cv::Mat ints(rows, cols, CV_32SC1);
-    rng.fill(ints, cv::RNG::UNIFORM, 0, 64);  // a small range makes near-ties common
-    ints.convertTo(m, CV_32F);
-  } else {
-    rng.fill(m, cv::RNG::UNIFORM, 0, 256);
-  }
-  return m;
+  return test::randomDescriptors(rows, cols, type, seed, 64);
 }
 
 // The reference: OpenCV's brute-force two nearest neighbours.

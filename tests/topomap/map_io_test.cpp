@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/hash.hpp"
 #include "test_util.hpp"
 #include "topomap_fixtures.hpp"
 

@@ -95,11 +95,6 @@ template <class Distance>
   }
 }
 
-template <class Distance>
-void scanDefault(const cv::Mat& a, const cv::Mat& b, TwoNearestBothWays& out) {
-  scan<Distance>(a, b, out);
-}
-
 #if TANGO_HAVE_X86_DISPATCH
 template <class Distance>
 [[gnu::target("avx2,popcnt")]] void scanAvx2(const cv::Mat& a, const cv::Mat& b, TwoNearestBothWays& out) {
@@ -107,21 +102,21 @@ template <class Distance>
 }
 #endif
 
+// The scan for this CPU, then distances as reported (L2 from squared L2).
 template <class Distance>
-void scanDispatch(const cv::Mat& a, const cv::Mat& b, TwoNearestBothWays& out) {
+void nearestBothWays(const cv::Mat& a, const cv::Mat& b, TwoNearestBothWays& out) {
 #if TANGO_HAVE_X86_DISPATCH
   static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("popcnt");
-  if (avx2) return scanAvx2<Distance>(a, b, out);
+  if (avx2)
+    scanAvx2<Distance>(a, b, out);
+  else
 #endif
-  scanDefault<Distance>(a, b, out);
-}
-
-template <class Distance>
-void finish(std::vector<TwoNearest>& v) {
-  for (TwoNearest& t : v) {
-    t.d1 = Distance::finish(t.d1);
-    t.d2 = Distance::finish(t.d2);
-  }
+    scan<Distance>(a, b, out);
+  for (auto* side : {&out.forward, &out.backward})
+    for (TwoNearest& t : *side) {
+      t.d1 = Distance::finish(t.d1);
+      t.d2 = Distance::finish(t.d2);
+    }
 }
 
 }  // namespace
@@ -136,13 +131,10 @@ TwoNearestBothWays twoNearestBothWays(const cv::Mat& a, const cv::Mat& b) {
   out.forward.resize(static_cast<std::size_t>(a.rows));
   out.backward.resize(static_cast<std::size_t>(b.rows));
   if (a.empty() || b.empty()) return out;
-  if (a.type() == CV_32FC1) {
-    scanDispatch<SquaredL2>(a, b, out);
-    finish<SquaredL2>(out.forward);
-    finish<SquaredL2>(out.backward);
-  } else {
-    scanDispatch<Hamming>(a, b, out);
-  }
+  if (a.type() == CV_32FC1)
+    nearestBothWays<SquaredL2>(a, b, out);
+  else
+    nearestBothWays<Hamming>(a, b, out);
   return out;
 }
 
