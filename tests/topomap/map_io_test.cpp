@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include <opencv2/core.hpp>
 
 #include <nlohmann/json.hpp>
@@ -93,6 +95,19 @@ TEST(MapIo, RejectsDamagedMapsWithClearMessages) {
     saveMap(f.map, root / name);
     return root / name;
   };
+  // Edits one JSON file of a fresh copy and expects loadMap to reject it. Listed files get
+  // a matching checksum, so the damage reaches the semantic checks.
+  const auto rejectsJsonEdit = [&](const std::string& name, const std::string& file,
+                                   const std::function<void(json&)>& edit, const std::string& needle) {
+    const fs::path m = fresh(name);
+    json j = json::parse(tango::test::readBytes(m / file));
+    edit(j);
+    if (file == "map.json")
+      tango::test::writeBytes(m / file, j.dump());
+    else
+      rewriteListed(m, file, j.dump());
+    expectRejected(m, needle);
+  };
   expectRejected(root / "nothing", "not a map folder");
   {
     const fs::path m = fresh("no_meta");
@@ -106,13 +121,7 @@ TEST(MapIo, RejectsDamagedMapsWithClearMessages) {
     tango::test::writeBytes(m / "map.json", s);
     expectRejected(m, "not a tango map");
   }
-  {
-    const fs::path m = fresh("version");
-    json meta = json::parse(tango::test::readBytes(m / "map.json"));
-    meta["version"] = 99;
-    tango::test::writeBytes(m / "map.json", meta.dump());
-    expectRejected(m, "map version 99");
-  }
+  rejectsJsonEdit("version", "map.json", [](json& j) { j["version"] = 99; }, "map version 99");
   {
     const fs::path m = fresh("meta_trunc");
     const std::string s = tango::test::readBytes(m / "map.json");
@@ -137,77 +146,24 @@ TEST(MapIo, RejectsDamagedMapsWithClearMessages) {
     fs::remove(m / "images/00002.png");
     expectRejected(m, "missing");
   }
-  {
-    const fs::path m = fresh("edge_range");
-    json g = json::parse(tango::test::readBytes(m / "graph.json"));
-    g["edges"][0][1] = 100000;
-    rewriteListed(m, "graph.json", g.dump());
-    expectRejected(m, "outside nodes");
-  }
-  {
-    const fs::path m = fresh("edge_dup");
-    json g = json::parse(tango::test::readBytes(m / "graph.json"));
-    g["edges"].push_back(g["edges"][0]);  // merged on load: one edge fewer than listed
-    g["edges"].erase(g["edges"].begin() + 1);
-    rewriteListed(m, "graph.json", g.dump());
-    expectRejected(m, "distinct edges");
-  }
-  {
-    const fs::path m = fresh("edge_kind");
-    json g = json::parse(tango::test::readBytes(m / "graph.json"));
-    g["edges"][0][2] = 5;
-    rewriteListed(m, "graph.json", g.dump());
-    expectRejected(m, "edge kind 5");
-  }
-  {
-    const fs::path m = fresh("node_type");
-    json g = json::parse(tango::test::readBytes(m / "graph.json"));
-    g["nodes"][0][3] = "left";
-    rewriteListed(m, "graph.json", g.dump());
-    expectRejected(m, "malformed field");
-  }
-  {
-    const fs::path m = fresh("rle");
-    json s = json::parse(tango::test::readBytes(m / "segments/00000.json"));
-    s["segments"][0]["rle"].push_back(5);
-    rewriteListed(m, "segments/00000.json", s.dump());
-    expectRejected(m, "runs cover");
-  }
-  {
-    const fs::path m = fresh("area");
-    json s = json::parse(tango::test::readBytes(m / "segments/00000.json"));
-    s["segments"][0]["area"] = 3;
-    rewriteListed(m, "segments/00000.json", s.dump());
-    expectRejected(m, "area 3");
-  }
-  {
-    const fs::path m = fresh("bbox");
-    json s = json::parse(tango::test::readBytes(m / "segments/00000.json"));
-    s["segments"][0]["bbox"][0] = 1000;
-    rewriteListed(m, "segments/00000.json", s.dump());
-    expectRejected(m, "outside the 320x240");
-  }
-  {
-    const fs::path m = fresh("seg_size");
-    json s = json::parse(tango::test::readBytes(m / "segments/00002.json"));
-    s["width"] = 1 << 30;
-    rewriteListed(m, "segments/00002.json", s.dump());
-    expectRejected(m, "segments are 1073741824x240");
-  }
-  {
-    const fs::path m = fresh("camera");
-    json meta = json::parse(tango::test::readBytes(m / "map.json"));
-    meta["camera"]["hfov_deg"] = -5;
-    tango::test::writeBytes(m / "map.json", meta.dump());
-    expectRejected(m, "hfov_deg");
-  }
-  {
-    const fs::path m = fresh("goal");
-    json meta = json::parse(tango::test::readBytes(m / "map.json"));
-    meta["goal_node"] = 123456;
-    tango::test::writeBytes(m / "map.json", meta.dump());
-    expectRejected(m, "goal node 123456");
-  }
+  rejectsJsonEdit("edge_range", "graph.json", [](json& j) { j["edges"][0][1] = 100000; }, "outside nodes");
+  rejectsJsonEdit(
+      "edge_dup", "graph.json",
+      [](json& j) {
+        j["edges"].push_back(j["edges"][0]);  // merged on load: one edge fewer than listed
+        j["edges"].erase(j["edges"].begin() + 1);
+      },
+      "distinct edges");
+  rejectsJsonEdit("edge_kind", "graph.json", [](json& j) { j["edges"][0][2] = 5; }, "edge kind 5");
+  rejectsJsonEdit("node_type", "graph.json", [](json& j) { j["nodes"][0][3] = "left"; }, "malformed field");
+  rejectsJsonEdit("rle", "segments/00000.json", [](json& j) { j["segments"][0]["rle"].push_back(5); }, "runs cover");
+  rejectsJsonEdit("area", "segments/00000.json", [](json& j) { j["segments"][0]["area"] = 3; }, "area 3");
+  rejectsJsonEdit("bbox", "segments/00000.json", [](json& j) { j["segments"][0]["bbox"][0] = 1000; },
+                  "outside the 320x240");
+  rejectsJsonEdit("seg_size", "segments/00002.json", [](json& j) { j["width"] = 1 << 30; },
+                  "segments are 1073741824x240");
+  rejectsJsonEdit("camera", "map.json", [](json& j) { j["camera"]["hfov_deg"] = -5; }, "hfov_deg");
+  rejectsJsonEdit("goal", "map.json", [](json& j) { j["goal_node"] = 123456; }, "goal node 123456");
 }
 
 TEST(MapIo, RefusesToSaveAnInconsistentMap) {
