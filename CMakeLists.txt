@@ -12,6 +12,9 @@ endif()
 option(TANGO_BUILD_TESTS "Build GoogleTest suites" ON)
 option(TANGO_BUILD_BENCH "Build Google Benchmark programs" ON)
 option(TANGO_BUILD_PYTHON "Build the pybind11 module" ON)
+# OFF: the robot build. core, perception, topomap, control and nav, the CLI commands that
+# need no simulator, Python and their tests, without Recast/Detour, assimp or the renderer.
+option(TANGO_WITH_SIM "Build the simulator, the benchmark (eval) and their commands" ON)
 
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d ximgproc dnn videoio calib3d)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -20,10 +23,12 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
-find_package(TBB REQUIRED)
-find_package(assimp REQUIRED)
 find_package(Threads REQUIRED)
-include(cmake/Recast.cmake)
+if(TANGO_WITH_SIM)
+  find_package(TBB REQUIRED)
+  find_package(assimp REQUIRED)
+  include(cmake/Recast.cmake)
+endif()
 
 # -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC PR 105329).
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-restrict)

@@ -1,8 +1,18 @@
-# One Google Benchmark program per hot path: bench/<name>_bench.cpp → bench_<name>.
+# One Google Benchmark program per hot path: bench/<name>_bench.cpp → bench_<name>. The
+# robot build (TANGO_WITH_SIM=OFF) builds those that need no simulator.
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+set(sim_benches dataset eval nav navmesh render)
+if(TANGO_WITH_SIM)
+  set(bench_libs tango::eval)
+else()
+  set(bench_libs tango::nav)
+endif()
 foreach(src ${bench_sources})
   get_filename_component(stem ${src} NAME_WE)
   string(REGEX REPLACE "_bench$" "" name ${stem})
+  if(NOT TANGO_WITH_SIM AND name IN_LIST sim_benches)
+    continue()
+  endif()
   add_executable(bench_${name} ${src})
-  target_link_libraries(bench_${name} PRIVATE tango::eval benchmark::benchmark)
+  target_link_libraries(bench_${name} PRIVATE ${bench_libs} benchmark::benchmark)
 endforeach()

@@ -16,10 +16,14 @@ function(tango_add_stage name)
   add_library(tango::${name} ALIAS tango_${name})
 endfunction()
 
-# One GoogleTest executable per stage folder (tests/<stage>/*_test.cpp).
+# One GoogleTest executable per stage folder (tests/<stage>/*_test.cpp), less the EXCLUDE'd
+# file names.
 function(tango_add_test_suite stage)
-  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "DEPS;EXCLUDE" ${ARGN})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*_test.cpp)
+  foreach(name ${ARG_EXCLUDE})
+    list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/${name})
+  endforeach()
   if(NOT sources)
     return()
   endif()

@@ -9,9 +9,18 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
 file(GLOB binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+if(NOT TANGO_WITH_SIM)  # the robot build: no tango.sim, no tango.eval
+  list(REMOVE_ITEM binding_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/bind_sim.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/bind_eval.cpp)
+endif()
 pybind11_add_module(_tango MODULE NO_EXTRAS ${binding_sources})  # no LTO: CI has 2 cores
 target_include_directories(_tango PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(_tango PRIVATE tango::eval nlohmann_json::nlohmann_json)
+if(TANGO_WITH_SIM)
+  target_link_libraries(_tango PRIVATE tango::eval nlohmann_json::nlohmann_json)
+  target_compile_definitions(_tango PRIVATE TANGO_WITH_SIM=1)
+else()
+  target_link_libraries(_tango PRIVATE tango::nav nlohmann_json::nlohmann_json)
+  target_compile_definitions(_tango PRIVATE TANGO_WITH_SIM=0)
+endif()
 set(TANGO_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/tango)
 set_target_properties(_tango PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${TANGO_PYTHON_PACKAGE_DIR})
 

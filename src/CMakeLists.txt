@@ -1,20 +1,26 @@
-# Dependencies point downward only: eval → control/topomap/perception → sim/core.
+# Dependencies point downward only: eval → nav → control/topomap/perception → core, and
+# eval → sim → core. The robot side (core .. nav) never links the simulator.
 tango_add_stage(core
   DEPS ${OpenCV_LIBS} Eigen3::Eigen fmt::fmt spdlog::spdlog
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
 target_include_directories(tango_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-tango_add_stage(sim
-  DEPS tango::core TBB::tbb
-  PRIVATE_DEPS recast::recast assimp::assimp nlohmann_json::nlohmann_json yaml-cpp)
 tango_add_stage(perception
-  DEPS tango::sim
+  DEPS tango::core
   PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp)
 tango_add_stage(topomap
-  DEPS tango::perception tango::sim
+  DEPS tango::perception
   PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp)
 tango_add_stage(control
   DEPS tango::core
   PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp)
-tango_add_stage(eval
-  DEPS tango::control tango::topomap tango::perception tango::sim TBB::tbb
-  PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp)
+tango_add_stage(nav
+  DEPS tango::control tango::topomap tango::perception
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+if(TANGO_WITH_SIM)
+  tango_add_stage(sim
+    DEPS tango::core TBB::tbb
+    PRIVATE_DEPS recast::recast assimp::assimp nlohmann_json::nlohmann_json yaml-cpp)
+  tango_add_stage(eval
+    DEPS tango::nav tango::control tango::topomap tango::perception tango::sim TBB::tbb
+    PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp)
+endif()

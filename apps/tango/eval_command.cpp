@@ -13,6 +13,7 @@
 #include "eval/evaluation.hpp"
 #include "eval/report.hpp"
 #include "eval/results_store.hpp"
+#include "nav/nav_modes.hpp"
 #include "sim/dataset_maker.hpp"
 
 namespace tango::app {
@@ -76,8 +77,9 @@ const CommandRegistrar kRegistrar("eval", [](CLI::App& app) {
   eval->add_option("--generate", o->generate, "generate N houses into OUT/dataset instead")->check(CLI::Range(1, 10000));
   eval->add_option("--episodes-per-house", o->episodes_per_house, "with --generate (default 3)");
   eval->add_option("--seed", o->seed, "with --generate: dataset seed (default 0)");
-  eval->add_option("--controllers", o->controllers, "robohop,tango,tango-noswitch")->delimiter(',');
-  eval->add_option("--goal-source", o->goal_sources, "gt-metric,gt-topological,no-gt")->delimiter(',');
+  eval->add_option("--controllers", o->controllers, enumNames(nav::ControllerKind{}).list(","))->delimiter(',');
+  eval->add_option("--goal-source", o->goal_sources, enumNames(nav::GoalSourceKind{}).list(",", true))
+      ->delimiter(',');
   eval->add_option("--difficulty", o->difficulties, "easy,hard,full")->delimiter(',');
   eval->add_option("--goals", o->goals, "teach,alt")->delimiter(',');
   eval->add_option("--max-steps", o->max_steps, "step budget (default 500)");

@@ -2,19 +2,18 @@
 """Teach and repeat with TANGO from Python, in tango's own simulator.
 
 Generates a house and one episode, renders its teach run, builds the object-level
-topological map from it, then drives the robot from the episode's start to the goal:
-each step it renders the robot camera, segments the view, localises it in the map to
-get the goal mask (path lengths per segment), and lets the TANGO controller pick the
-command. Saves the top-down picture with the driven trajectory.
+topological map from it, then drives the robot from the episode's start to the goal with
+a tango.Navigator: each step it renders the robot camera and hands the frame to the
+Navigator, which segments it, localises it in the map, computes the goal mask and lets
+the TANGO controller pick the command. Saves the top-down picture with the driven
+trajectory.
 
     PYTHONPATH=build/python /usr/bin/python3 python/examples/navigate.py --out navigate.png
 """
 import argparse
 
-import numpy as np
-
 import tango
-from tango import control, perception, sim, topomap
+from tango import perception, sim, topomap
 
 
 def main():
@@ -36,39 +35,33 @@ def main():
     episode = sim.generate_episodes(scene, navmesh, renderer, ref, f"house{args.seed}", 1, args.seed)[0]
     print(f"{episode}: goal {episode.goal_category}, {len(episode.teach_poses)} teach poses")
 
-    # The map from the teach images.
+    # The map from the teach images (the Navigator extracts its features once).
     teach = sim.render_teach_run(renderer, episode)
-    config = perception.perception_preset(args.perception)
-    teach_cam, robot_cam = episode.teach_camera, episode.robot_camera
+    backends = perception.perception_preset(args.perception)
     meta = topomap.MapMetadata()
-    meta.camera, meta.perception = teach_cam, config
-    tmap = topomap.build_map(teach, perception.Segmenter(config, teach_cam, scene),
-                             perception.SegmentMatcher(config, teach_cam, scene), topomap.MapBuildConfig(), meta)
+    meta.camera, meta.perception = episode.teach_camera, backends
+    tmap = topomap.build_map(teach, perception.Segmenter(backends, episode.teach_camera, scene),
+                             perception.SegmentMatcher(backends, episode.teach_camera, scene),
+                             topomap.MapBuildConfig(), meta)
     goal_image = tmap.image_count - 1
-    goal = topomap.select_goal_node(tmap, goal_image, teach[goal_image].instances == episode.goal_instance_id)
-    print(f"map: {tmap.image_count} images, {tmap.graph.node_count} nodes, goal node {goal.node}")
+    goal = tango.NavGoal.image_mask(goal_image, teach[goal_image].instances == episode.goal_instance_id)
 
-    # Query-time perception sees the robot camera.
-    segmenter = perception.Segmenter(config, robot_cam, scene)
-    matcher = perception.SegmentMatcher(config, robot_cam, scene)
-    depth_source = perception.DepthSource(config, robot_cam, scene)
-    traversability = perception.Traversability(config, robot_cam, scene)
+    # The Navigator sees the robot camera; gt back-ends need the scene's categories.
+    config = tango.NavigatorConfig(controller="tango", goal_source="topological")
+    config.camera, config.perception = episode.robot_camera, backends
     start = episode.start(sim.parse_difficulty(args.difficulty))
-    goal_source = topomap.TopologicalGoalSource(tmap, matcher, goal.node, start_image=start.index)
-    controller = control.TangoController(control.TangoControllerConfig(), robot_cam)
+    navigator = tango.Navigator(config, tango.NavMap(tmap), goal, categories=scene, start_image=start.index)
+    node, image, _ = navigator.resolved_goal
+    print(f"map: {tmap.image_count} images, {tmap.graph.node_count} nodes, goal node {node} (image {image})")
 
     agent = sim.Agent(navmesh, episode.teach_poses[start.index])
     positions = [agent.pose.position]
     for step in range(args.max_steps):
         if sim.reached_goal(navmesh, agent.pose.position, episode):
             break
-        obs = renderer.render(agent.pose, robot_cam)
-        segments = segmenter.segment(obs)
-        mask = goal_source.step(obs, segments)
-        depth = depth_source.depth(obs)
-        out = controller.step(depth, traversability.traversable(obs, segments, depth), mask.costs,
-                              segments=mask.segment_array())
-        agent.apply(out.command)
+        obs = renderer.render(agent.pose, episode.robot_camera)
+        out = navigator.step(obs.rgb, depth=obs.depth, instances=obs.instances)
+        agent.apply(out.displacement)  # a simulator applies the per-step displacement
         positions.append(agent.pose.position)
     distance = sim.geodesic_to_goal(navmesh, agent.pose.position, episode)
     print(f"{'reached' if distance <= episode.success_distance_m else 'did not reach'} the goal after "

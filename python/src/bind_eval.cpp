@@ -10,7 +10,9 @@
 #include "eval/episode_runner.hpp"
 #include "eval/eval_config.hpp"
 #include "eval/evaluation.hpp"
+#include "eval/navmesh_oracle.hpp"
 #include "eval/run_figure.hpp"
+#include "eval/teach_folder.hpp"
 #include "eval/world.hpp"
 #include "numpy_mat.hpp"
 
@@ -32,7 +34,33 @@ py::object jsonToPython(const nlohmann::json& j) { return py::module_::import("j
 
 }  // namespace
 
+namespace {
+
+// What tango.topomap gains from the simulator: gt-metric masks on a navmesh, benchmark episode folders.
+void bindTopomapSimulator(py::module_ topomap) {
+  using namespace tango::topomap;
+  topomap.def(
+      "gt_metric_goal_mask",
+      [](const py::array& instances, const py::array& depth, const Intrinsics& intrinsics, const Pose& pose,
+         double camera_height_m, const sim::NavMesh& navmesh, const Vec3d& goal_position, const GtMetricConfig& config) {
+        py::object k1, k2;
+        const GtMetricView view{matFromArray(instances, "instances", &k1), matFromArray(depth, "depth", &k2),
+                                intrinsics, worldFromCamera(pose, camera_height_m), pose.position, {}};
+        py::gil_scoped_release release;
+        return gtMetricGoalMask(view, navmesh, goal_position, config);
+      },
+      py::arg("instances"), py::arg("depth"), py::arg("intrinsics"), py::arg("pose"), py::arg("camera_height_m"),
+      py::arg("navmesh"), py::arg("goal_position"), py::arg("config") = GtMetricConfig{},
+      "gt-metric goal mask: each visible instance costs its geodesic distance to the goal.");
+  topomap.attr("load_teach_run") = py::cpp_function(
+      &loadTeachFolder, py::name("load_teach_run"), py::scope(topomap), py::sibling(py::none()), py::arg("dir"),
+      "Plain teach folder (images/, depth/, instances/, episode.json) or benchmark episode folder.");
+}
+
+}  // namespace
+
 void bindEval(py::module_& parent) {
+  bindTopomapSimulator(parent.attr("topomap").cast<py::module_>());
   py::module_ m = parent.def_submodule("eval", "Simulated worlds, the episode runner and dataset evaluation.");
 
   bindConfig<EvalConfig>(m, "EvalConfig", "Everything `tango eval` runs with.");
@@ -55,6 +83,15 @@ void bindEval(py::module_& parent) {
                              py::return_value_policy::reference_internal)
       .def_property_readonly("renderer", [](const World& w) -> const sim::Renderer& { return w.renderer; },
                              py::return_value_policy::reference_internal);
+
+  py::class_<NavMeshOracle, nav::GeodesicOracle>(m, "NavMeshOracle",
+                                                 "gt-metric geodesics on a navmesh to a goal, memoised on a 2 cm grid.")
+      .def(py::init([](py::object navmesh, const Vec3d& goal) {
+             return std::make_unique<NavMeshOracle>(navmesh.cast<const sim::NavMesh&>(), goal);
+           }),
+           py::arg("navmesh"), py::arg("goal"), py::keep_alive<1, 2>())
+      .def("snap", &NavMeshOracle::snap, py::arg("point"))
+      .def("geodesic_to_goal", &NavMeshOracle::geodesicToGoal, py::arg("point"));
 
   py::enum_<Outcome>(m, "Outcome")
       .value("SUCCESS", Outcome::kSuccess)

@@ -12,26 +12,41 @@
 #include "perception/segmenter.hpp"
 #include "perception/segments.hpp"
 #include "perception/traversability.hpp"
-#include "sim/scene.hpp"
 
 namespace tango::py_bind {
 namespace {
 using namespace tango::perception;
 
-// A back-end plus what its context points to (the scene), kept alive with it.
+// A back-end plus what its context points to (the category table), kept alive with it.
 template <class T>
 struct Backend {
   std::unique_ptr<T> impl;
-  py::object scene;  // the sim.Scene of the context, or None
+  std::shared_ptr<const InstanceCategories> categories;  // null without one
 };
 
 template <class T, class Make>
 Backend<T> makeBackend(Make make, const PerceptionConfig& config, const CameraConfig& camera, const py::object& scene) {
-  PerceptionContext context{camera, scene.is_none() ? nullptr : &scene.cast<const sim::Scene&>()};
-  return Backend<T>{make(config, context), scene};
+  auto categories = categoriesFromPython(scene);
+  PerceptionContext context{camera, categories.get(), std::nullopt};
+  return Backend<T>{make(config, context), std::move(categories)};
 }
 
 }  // namespace
+
+std::shared_ptr<const InstanceCategories> categoriesFromPython(const py::object& obj) {
+  if (obj.is_none()) return nullptr;
+  std::vector<std::pair<std::uint32_t, std::string>> table;
+  if (py::isinstance<py::dict>(obj)) {
+    for (const auto& kv : obj.cast<py::dict>()) table.emplace_back(kv.first.cast<std::uint32_t>(), kv.second.cast<std::string>());
+  } else {
+    require(py::hasattr(obj, "instances"),
+            "categories: expected None, a dict {{instance id: category}} or a sim.Scene, got {}",
+            std::string(py::str(obj.get_type().attr("__name__"))));
+    for (const auto& inst : obj.attr("instances"))
+      table.emplace_back(inst.attr("id").cast<std::uint32_t>(), inst.attr("category").cast<std::string>());
+  }
+  return std::make_shared<const InstanceCategories>(table);
+}
 
 const perception::Segmenter& segmenterOf(const py::handle& segmenter) {
   return *segmenter.cast<const Backend<Segmenter>&>().impl;
@@ -123,8 +138,9 @@ void bindPerception(py::module_& parent) {
 
   py::class_<FrameFeatures, std::shared_ptr<FrameFeatures>>(m, "FrameFeatures", "Opaque per-frame matcher features.");
 
-  const char* context_doc = "config picks the back-end; camera is the camera of the frames; scene (a sim.Scene) is "
-                            "needed by gt traversability. Raises tango.Error on an unknown back-end or missing model.";
+  const char* context_doc = "config picks the back-end; camera is the camera of the frames; scene (a sim.Scene, or a "
+                            "dict {instance id: category}) is needed by gt traversability. Raises tango.Error on an "
+                            "unknown back-end or missing model.";
   py::class_<Backend<Segmenter>>(m, "Segmenter", "Image -> segments.")
       .def(py::init([](const PerceptionConfig& c, const CameraConfig& cam, const py::object& scene) {
              return makeBackend<Segmenter>(makeSegmenter, c, cam, scene);

@@ -10,10 +10,10 @@
 #include "numpy_mat.hpp"
 #include "perception/segment_matcher.hpp"
 #include "perception/segmenter.hpp"
-#include "sim/navmesh.hpp"
 #include "topomap/global_planner.hpp"
 #include "topomap/goal_mask.hpp"
 #include "topomap/gt_metric.hpp"
+#include "topomap/image_folder.hpp"
 #include "topomap/gt_topological.hpp"
 #include "topomap/localizer.hpp"
 #include "topomap/map_builder.hpp"
@@ -166,7 +166,18 @@ void bindTopomap(py::module_& parent) {
       .def_readonly("camera", &TeachRun::camera)
       .def_readonly("goal_instance_id", &TeachRun::goal_instance_id)
       .def_readonly("source", &TeachRun::source);
-  m.def("load_teach_run", &loadTeachRun, py::arg("dir"));
+  m.def("load_teach_run", &loadTeachRun, py::arg("dir"),
+        "Plain teach folder (images/, depth/, instances/, episode.json); simulator builds also read benchmark "
+        "episode folders.");
+  m.def(
+      "load_image_folder",
+      [](const std::filesystem::path& images, const std::filesystem::path& depth, std::optional<double> hfov_deg,
+         std::optional<double> fx, std::optional<double> fy, std::optional<double> cx, std::optional<double> cy) {
+        return loadImageFolder(images, depth, ImageFolderCamera{hfov_deg, fx, fy, cx, cy});
+      },
+      py::arg("images"), py::arg("depth") = std::filesystem::path(), py::arg("hfov_deg") = py::none(),
+      py::arg("fx") = py::none(), py::arg("fy") = py::none(), py::arg("cx") = py::none(), py::arg("cy") = py::none(),
+      "A teach run from one's own PNG / JPG frames (natural order, no gaps) and optional depth files.");
   m.def("build_map_for_teach_run", &buildMapForTeachRun, py::arg("run"), py::arg("perception"),
         py::arg("config") = MapBuildConfig{}, py::arg("progress") = BuildProgress{},
         py::call_guard<py::gil_scoped_release>(), "Map of a teach run, goal node stored when the run names one.");
@@ -281,20 +292,6 @@ void bindTopomap(py::module_& parent) {
              return g.goalMask(matFromArray(instances, "instances", &keep));
            }, py::arg("instances"))
       .def_property_readonly("goal_node", &GtTopologicalGoal::goalNode);
-
-  m.def(
-      "gt_metric_goal_mask",
-      [](const py::array& instances, const py::array& depth, const Intrinsics& intrinsics, const Pose& pose,
-         double camera_height_m, const sim::NavMesh& navmesh, const Vec3d& goal_position, const GtMetricConfig& config) {
-        py::object k1, k2;
-        const GtMetricView view{matFromArray(instances, "instances", &k1), matFromArray(depth, "depth", &k2),
-                                intrinsics, worldFromCamera(pose, camera_height_m), pose.position, {}};
-        py::gil_scoped_release release;
-        return gtMetricGoalMask(view, navmesh, goal_position, config);
-      },
-      py::arg("instances"), py::arg("depth"), py::arg("intrinsics"), py::arg("pose"), py::arg("camera_height_m"),
-      py::arg("navmesh"), py::arg("goal_position"), py::arg("config") = GtMetricConfig{},
-      "gt-metric goal mask: each visible instance costs its geodesic distance to the goal.");
 }
 
 }  // namespace tango::py_bind

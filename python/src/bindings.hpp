@@ -2,6 +2,10 @@
 // One bind function per stage, called in dependency order by module.cpp.
 #include <pybind11/pybind11.h>
 
+#include <memory>
+
+#include "core/categories.hpp"
+
 namespace tango::perception {
 class Segmenter;
 class SegmentMatcher;
@@ -14,7 +18,12 @@ void bindSim(pybind11::module_& m);         // bind_sim.cpp: tango.sim (scene, i
 void bindPerception(pybind11::module_& m);  // bind_perception.cpp: tango.perception (segments, back-ends)
 void bindTopomap(pybind11::module_& m);     // bind_topomap.cpp: tango.topomap (map, planner, localiser)
 void bindControl(pybind11::module_& m);     // bind_control.cpp: tango.control (TANGO, RoboHop)
-void bindEval(pybind11::module_& m);        // bind_eval.cpp: tango.eval (world, episode runner)
+void bindNav(pybind11::module_& m);         // bind_nav.cpp: tango.nav (the Navigator)
+void bindEval(pybind11::module_& m);        // bind_eval.cpp: tango.eval (world, episode runner; simulator builds)
+
+// An instance id → category table from Python: None (→ null), a dict {id: category}, or
+// anything with an `instances` list of objects with `id` and `category` (a sim.Scene).
+std::shared_ptr<const InstanceCategories> categoriesFromPython(const pybind11::object& obj);
 
 // The C++ back-end of a tango.perception.Segmenter / SegmentMatcher (tango.Error-free cast).
 const perception::Segmenter& segmenterOf(const pybind11::handle& segmenter);

@@ -5,7 +5,8 @@
 // docstrings. Everything is driven by C::visit(), so no field is spelled here.
 //
 // Unknown keys and wrong value types in from_dict / the constructor raise tango.Error
-// (a ValueError) naming the key; from_dict validates the result.
+// (a ValueError) naming the key; from_dict validates the result. Enum fields
+// (core/enum_names.hpp) are their names (str), as in YAML.
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "core/config.hpp"
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 
 namespace tango::py_bind {
@@ -57,13 +59,25 @@ C configFromDict(const py::dict& d, const char* origin) {
   return config;
 }
 
+// A field's value as Python sees it: enums by name, other values as their Python type
+// (nested configs by reference into `self` when given, else copied).
+template <class T>
+py::object fieldToPython(T& field, py::handle self = py::handle()) {
+  if constexpr (std::is_enum_v<T>)
+    return py::str(enumName(field));
+  else if (self)
+    return py::cast(field, py::return_value_policy::reference_internal, self);
+  else
+    return py::cast(field);
+}
+
 // The fields as a Python dict in visit() order, nested configs as nested dicts.
 template <class C>
 py::dict configToDict(C& config) {
   py::dict d;
   config.visit([&](const char* key, auto& field, const char*) {
     using T = std::decay_t<decltype(field)>;
-    if constexpr (std::is_constructible_v<FieldPtr, T*>) d[key] = py::cast(field);
+    if constexpr (std::is_enum_v<T> || std::is_constructible_v<FieldPtr, T*>) d[key] = fieldToPython(field);
     else d[key] = configToDict(field);
   });
   return d;
@@ -90,7 +104,7 @@ py::class_<C> bindConfig(py::handle scope, const char* name, const char* doc) {
   std::vector<FieldInfo> infos;
   C defaults;
   defaults.visit([&](const char* key, auto& field, const char* field_doc) {
-    infos.push_back({key, field_doc, py::repr(py::cast(field)).template cast<std::string>()});
+    infos.push_back({key, field_doc, py::repr(fieldToPython(field)).template cast<std::string>()});
   });
   std::string class_doc = std::string(doc) + "\n\nFields (default):\n";
   for (const auto& f : infos) class_doc += "  " + f.key + " = " + f.default_repr + ": " + f.doc + "\n";
@@ -104,20 +118,24 @@ py::class_<C> bindConfig(py::handle scope, const char* name, const char* doc) {
         key.c_str(),
         [key](py::object self) {
           py::object out;
-          withField(self.cast<C&>(), key, [&](auto& field) {
-            out = py::cast(field, py::return_value_policy::reference_internal, self);
-          });
+          withField(self.cast<C&>(), key, [&](auto& field) { out = fieldToPython(field, self); });
           return out;
         },
         [key](C& self, py::object value) {
           withField(self, key, [&](auto& field) {
             using T = std::decay_t<decltype(field)>;
-            try {
-              field = value.cast<T>();
-            } catch (const py::cast_error&) {
-              const std::string expected = py::str(py::cast(field).get_type().attr("__name__"));
-              throw py::type_error(std::string(py::str(value.get_type().attr("__name__"))) + " given for '" + key +
-                                   "': expected " + expected);
+            if constexpr (std::is_enum_v<T>) {
+              require(py::isinstance<py::str>(value), "'{}': expected a str, one of {}", key,
+                      enumNames(T{}).list(", ", true));
+              field = enumNames(T{}).parse(value.cast<std::string>());
+            } else {
+              try {
+                field = value.cast<T>();
+              } catch (const py::cast_error&) {
+                const std::string expected = py::str(py::cast(field).get_type().attr("__name__"));
+                throw py::type_error(std::string(py::str(value.get_type().attr("__name__"))) + " given for '" + key +
+                                     "': expected " + expected);
+              }
             }
           });
         },

@@ -6,13 +6,16 @@ from types import SimpleNamespace
 import pytest
 
 import tango
-from tango import sim
+
+sim = getattr(tango, "sim", None)  # None in a robot build (TANGO_WITH_SIM=OFF)
 
 HOUSE_SEED = 3
 
 
 @pytest.fixture(scope="session")
 def world():
+    if sim is None:
+        pytest.skip("needs tango.sim (a simulator build)")
     house = sim.HouseConfig(min_rooms=3, max_rooms=3)
     scene = sim.generate_house(HOUSE_SEED, house)
     navmesh = sim.NavMesh.build(scene)

@@ -7,7 +7,9 @@ import numpy as np
 import pytest
 
 import tango
-from tango import control, perception, sim, topomap
+from tango import control, perception, topomap
+
+sim = getattr(tango, "sim", None)  # None in a robot build
 
 
 @pytest.fixture(scope="module")

@@ -7,7 +7,11 @@ import sys
 
 import numpy as np
 
+import pytest
+
 import tango
+
+pytestmark = pytest.mark.skipif(not tango.WITH_SIM, reason="the examples run in tango's simulator")
 
 EXAMPLES = pathlib.Path(__file__).resolve().parents[1] / "examples"
 
@@ -23,12 +27,22 @@ def test_navigate_writes_the_top_down_picture(tmp_path):
     assert picture.ndim == 3 and picture.dtype == np.uint8
 
 
-def test_habitat_loop_builds_its_controller_without_habitat():
+def test_habitat_loop_builds_its_navigator_without_habitat(world, tmp_path):
+    """make_navigator on a map of the session's teach run, stepped with habitat-like arrays."""
     spec = importlib.util.spec_from_file_location("habitat_loop", EXAMPLES / "habitat_loop.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
-    camera, controller = module.make_controller(90.0, 64, 48, 0.88)
-    assert controller.config.bev.camera_height_m == 0.88 and controller.intrinsics.width == 64
-    out = controller.step(np.full((48, 64), 2.0, np.float32), np.ones((48, 64), bool),
-                          np.full((48, 64), 5.0, np.float32))
-    assert out.command.v_m > 0
+    backends = tango.perception.perception_preset("classical")
+    cam = world.episode.teach_camera
+    meta = tango.topomap.MapMetadata()
+    meta.camera, meta.perception = cam, backends
+    tmap = tango.topomap.build_map(world.teach, tango.perception.Segmenter(backends, cam),
+                                   tango.perception.SegmentMatcher(backends, cam), tango.topomap.MapBuildConfig(), meta)
+    tmap.save(tmp_path / "map")
+    robot = world.episode.robot_camera
+    navigator = module.make_navigator(tmp_path / "map", f"node:{tmap.graph.node_count - 1}", robot.hfov_deg,
+                                      robot.width, robot.height, robot.height_m)
+    obs = world.renderer.render(world.episode.teach_poses[0], robot)
+    rgba = np.dstack([obs.rgb, np.full(obs.rgb.shape[:2], 255, np.uint8)])  # habitat's color sensor
+    step = navigator.step(rgba, depth=obs.depth, timestamp=0.0)
+    assert step.velocity.linear_m_s > 0 and step.localization in ("localized", "relocalized", "lost")

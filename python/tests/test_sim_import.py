@@ -5,7 +5,9 @@ import numpy as np
 import pytest
 
 import tango
-from tango.sim import MeshImportOptions, import_hm3d_semantic, import_mesh
+
+pytest.importorskip("tango.sim", reason="needs a simulator build")
+from tango.sim import MeshImportOptions, import_hm3d_semantic, import_mesh  # noqa: E402
 
 
 def box_obj(name, lo, hi, first_index):

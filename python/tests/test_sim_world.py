@@ -4,8 +4,10 @@ import numpy as np
 import pytest
 
 import tango
-from tango import eval as tev
-from tango import sim
+
+pytest.importorskip("tango.sim", reason="needs a simulator build")
+from tango import eval as tev  # noqa: E402
+from tango import sim  # noqa: E402
 
 
 def test_render_shapes_and_dtypes(world):

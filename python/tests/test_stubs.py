@@ -28,9 +28,12 @@ def stub_names(path):
     return names
 
 
+# A robot build (tango.WITH_SIM False) binds no sim / eval, and tango.topomap has no
+# simulator functions: those stubs are checked in simulator builds.
 @pytest.mark.parametrize("stub, module", [
-    ("_tango.pyi", tango._tango), ("sim.pyi", tango.sim), ("perception.pyi", tango.perception),
-    ("topomap.pyi", tango.topomap), ("control.pyi", tango.control), ("eval.pyi", tango.eval)])
+    ("_tango.pyi", tango._tango), ("perception.pyi", tango.perception), ("control.pyi", tango.control),
+    ("nav.pyi", tango.nav)] + ([("sim.pyi", tango.sim), ("topomap.pyi", tango.topomap), ("eval.pyi", tango.eval)]
+                               if tango.WITH_SIM else []))
 def test_stubs_match_the_extension(stub, module):
     stubs = stub_names(STUBS / stub)
     runtime = {n for n in dir(module) if not n.startswith("_") and not type(getattr(module, n)).__name__ == "module"}

@@ -29,6 +29,8 @@ struct ControlInput {
   // regions of equal value.
   std::optional<std::vector<SegmentCost>> segments;
   cv::Mat instances;
+  // Seconds since the previous step, for the heading PID; 0 = the config's time_delta_s.
+  double dt_s = 0.0;
 };
 
 enum class ActingController { kTango, kRoboHop, kNone };

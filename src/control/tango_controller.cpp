@@ -1,5 +1,7 @@
 #include "control/tango_controller.hpp"
 
+#include <cmath>
+
 #include "control/cost_map.hpp"
 #include "control/robohop_controller.hpp"
 #include "core/error.hpp"
@@ -42,9 +44,16 @@ TangoController::TangoController(TangoControllerConfig config, const Intrinsics&
 
 void TangoController::reset() { pid_.reset(); }
 
+void TangoController::setIntrinsics(const Intrinsics& intrinsics) {
+  rays_ = bevRays(intrinsics, config_.reference_compat);  // validates before anything changes
+  intrinsics_ = intrinsics;
+}
+
 ControlOutput TangoController::step(const ControlInput& input) {
   const bool compat = config_.reference_compat;
   const BevConfig& bev = config_.bev;
+  require(std::isfinite(input.dt_s) && input.dt_s >= 0.0, "controller step: dt_s = {}: expected >= 0 seconds",
+          input.dt_s);
   ControlOutput out;
   out.fallback_allowed = config_.auto_switch;
   TangoDebug& dbg = out.tango;
@@ -66,7 +75,8 @@ ControlOutput TangoController::step(const ControlInput& input) {
       if (dbg.cells.size() > 1) {
         smoothPath(dbg.cells, bev, config_.path_stride, config_.spline_samples, compat, dbg.path);
         dbg.theta_target_rad = dbg.path.poses[1].heading_rad;
-        const double theta = pid_.control(dbg.theta_target_rad, dbg.path.poses[0].heading_rad, config_.time_delta_s);
+        const double dt = input.dt_s > 0.0 ? input.dt_s : config_.time_delta_s;
+        const double theta = pid_.control(dbg.theta_target_rad, dbg.path.poses[0].heading_rad, dt);
         out.command = {config_.v_m, theta};
         out.acting = ActingController::kTango;
         out.reason = StepReason::kTangoPath;

@@ -28,6 +28,9 @@ class TangoController {
   ControlOutput step(const ControlInput& input);
 
   void reset();  // new episode: clears the PID state
+  // Another camera (a new resolution or calibration) from the next step on; the PID
+  // state is kept. tango::Error if the intrinsics are not a camera.
+  void setIntrinsics(const Intrinsics& intrinsics);
   const TangoControllerConfig& config() const { return config_; }
   const Intrinsics& intrinsics() const { return intrinsics_; }
 

@@ -57,6 +57,10 @@ void setFromYaml(const FieldPtr& ptr, const YAML::Node& node, const std::string&
         } else if constexpr (std::is_same_v<T, std::string>) {
           require(node.IsScalar(), "{}: '{}': expected a string", origin, key);
           *p = node.as<std::string>();
+        } else if constexpr (std::is_same_v<T, EnumFieldRef>) {
+          require(node.IsScalar(), "{}: '{}': expected one of {}", origin, key, p->allowed);
+          const std::string name = node.as<std::string>();
+          require(p->set(name), "{}: '{}' = '{}': expected one of {}", origin, key, name, p->allowed);
         } else {
           using Elem = typename T::value_type;
           require(node.IsSequence(), "{}: '{}': expected a list", origin, key);
@@ -109,6 +113,8 @@ void emitYaml(const FieldList& fields, YAML::Emitter& out) {
             out << YAML::Flow << YAML::BeginSeq;
             for (const auto& x : *p) out << x;
             out << YAML::EndSeq;
+          } else if constexpr (std::is_same_v<T, EnumFieldRef>) {
+            out << p->get();
           } else if constexpr (std::is_same_v<T, double>) {
             // Shortest text that reads back to the same double (fmt), YAML spellings for non-finite.
             out << (std::isnan(*p) ? std::string(".nan")
@@ -173,7 +179,14 @@ nlohmann::json toJson(const FieldList& fields) {
       j[e.key] = toJson(*e.child);
       continue;
     }
-    std::visit([&](auto* p) { j[e.key] = *p; }, e.ptr);
+    std::visit(
+        [&](auto* p) {
+          if constexpr (std::is_same_v<std::remove_pointer_t<decltype(p)>, EnumFieldRef>)
+            j[e.key] = p->get();
+          else
+            j[e.key] = *p;
+        },
+        e.ptr);
   }
   return j;
 }

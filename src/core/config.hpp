@@ -6,11 +6,13 @@
 //   template <class V> void visit(V&& v) {
 //     v("cell_size_m", cell_size_m, "edge of one BEV cell, metres");
 //     v("camera", camera, "camera model");          // nested struct with its own visit()
+//     v("controller", controller, "tango | robohop"); // an enum with a name table (core/enum_names.hpp)
 //   }
 // and keeps its defaults in-class and its checks in validate().
 #include <nlohmann/json_fwd.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <type_traits>
@@ -19,8 +21,16 @@
 
 namespace tango {
 
+// An enum-typed field, read and written as its name through the enum's name table
+// (enumNames(E), core/enum_names.hpp).
+struct EnumFieldRef {
+  std::function<std::string()> get;
+  std::function<bool(const std::string&)> set;  // false (field unchanged) for an unknown name
+  std::string allowed;                          // "a, b, c" for messages
+};
+
 using FieldPtr = std::variant<bool*, int*, double*, std::string*, std::uint64_t*,
-                              std::vector<std::string>*, std::vector<double>*, std::vector<int>*>;
+                              std::vector<std::string>*, std::vector<double>*, std::vector<int>*, EnumFieldRef*>;
 
 // A type-erased view of a config struct's fields (pointers into the struct).
 struct FieldList {
@@ -29,6 +39,7 @@ struct FieldList {
     std::string doc;
     FieldPtr ptr;                      // used when child is null
     std::shared_ptr<FieldList> child;  // nested struct
+    std::shared_ptr<EnumFieldRef> enum_field;  // owns what ptr points to for enum fields
   };
   std::vector<Entry> entries;
   const Entry* find(const std::string& key) const;
@@ -51,11 +62,22 @@ FieldList fieldsOf(C& config) {
 
 template <class T>
 void detail::FieldCollector::operator()(const char* key, T& field, const char* doc) {
-  if constexpr (std::is_constructible_v<FieldPtr, T*>) {
-    out->entries.push_back({key, doc, FieldPtr(&field), nullptr});
+  if constexpr (std::is_enum_v<T>) {
+    const auto& table = enumNames(T{});  // found by argument-dependent lookup next to the enum
+    auto ref = std::make_shared<EnumFieldRef>();
+    ref->get = [&field, &table] { return table.name(field); };
+    ref->set = [&field, &table](const std::string& name) {
+      const auto value = table.tryParse(name);
+      if (value) field = *value;
+      return value.has_value();
+    };
+    ref->allowed = table.list(", ", true);
+    out->entries.push_back({key, doc, FieldPtr(ref.get()), nullptr, ref});
+  } else if constexpr (std::is_constructible_v<FieldPtr, T*>) {
+    out->entries.push_back({key, doc, FieldPtr(&field), nullptr, nullptr});
   } else {
     auto child = std::make_shared<FieldList>(fieldsOf(field));
-    out->entries.push_back({key, doc, FieldPtr(static_cast<bool*>(nullptr)), std::move(child)});
+    out->entries.push_back({key, doc, FieldPtr(static_cast<bool*>(nullptr)), std::move(child), nullptr});
   }
 }
 
@@ -86,6 +108,14 @@ void loadYamlFile(C& config, const std::string& path) {
 template <class C>
 void applyOverrides(C& config, const std::vector<std::string>& assignments) {
   const FieldList fields = fieldsOf(config);
+  for (const auto& a : assignments) applyOverride(fields, a);
+  config.validate();
+}
+// A YAML file (an empty path is none), then "key=value" overrides, then validate().
+template <class C>
+void applyFileAndOverrides(C& config, const std::string& path, const std::vector<std::string>& assignments) {
+  const FieldList fields = fieldsOf(config);
+  if (!path.empty()) applyYaml(fields, readTextFile(path), path);
   for (const auto& a : assignments) applyOverride(fields, a);
   config.validate();
 }

@@ -3,21 +3,15 @@
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
-#include <opencv2/imgproc.hpp>
-#include <unordered_map>
 
-#include "control/controller_vis.hpp"
-#include "control/robohop_controller.hpp"
-#include "control/tango_controller.hpp"
 #include "core/error.hpp"
+#include "eval/navmesh_oracle.hpp"
 #include "eval/recorder.hpp"
-#include "perception/depth_source.hpp"
+#include "nav/navigator.hpp"
+#include "nav/step_panel.hpp"
 #include "perception/segment_matcher.hpp"
 #include "perception/segmenter.hpp"
-#include "perception/traversability.hpp"
 #include "sim/agent.hpp"
-#include "topomap/global_planner.hpp"
-#include "topomap/gt_topological.hpp"
 #include "topomap/map_builder.hpp"
 
 namespace tango::eval {
@@ -50,54 +44,38 @@ RunGoal runGoal(const sim::Episode& episode, const sim::NavMesh& navmesh, const 
 
 namespace {
 
-// Geodesic distances to a fixed goal, memoised on a 2 cm grid: gt-metric asks for
-// hundreds of nearby navmesh points per step and the robot moves a few cm per step.
-class GeodesicCache {
- public:
-  GeodesicCache(const sim::NavMesh& navmesh, Vec3d goal) : navmesh_(navmesh), goal_(std::move(goal)) {}
-  double operator()(const Vec3d& p) {
-    constexpr double kCell = 0.02;
-    const auto q = [&](double v) { return static_cast<std::int64_t>(std::floor(v / kCell)) & 0x1fffff; };
-    const std::uint64_t key = (static_cast<std::uint64_t>(q(p.x())) << 42) |
-                              (static_cast<std::uint64_t>(q(p.y())) << 21) | static_cast<std::uint64_t>(q(p.z()));
-    const auto it = cache_.find(key);
-    if (it != cache_.end()) return it->second;
-    const double d = navmesh_.geodesicDistance(p, goal_);
-    cache_.emplace(key, d);
-    return d;
-  }
-
- private:
-  const sim::NavMesh& navmesh_;
-  Vec3d goal_;
-  std::unordered_map<std::uint64_t, double> cache_;
-};
-
-std::vector<control::SegmentCost> toControlSegments(const std::vector<topomap::SegmentCost>& in) {
-  std::vector<control::SegmentCost> out;
-  out.reserve(in.size());
-  for (const auto& s : in) out.push_back({s.cost, s.centroid.x(), s.centroid.y()});
-  return out;
+// The Navigator a run drives: its key's controller and goal source on the robot camera.
+nav::NavigatorConfig navigatorConfig(const EvalConfig& config, const RunKey& key, const CameraConfig& camera,
+                                     bool no_gt) {
+  nav::NavigatorConfig n;
+  n.controller = parseEnum<nav::ControllerKind>(key.controller);
+  n.goal_source = parseEnum<nav::GoalSourceKind>(key.goal_source);
+  n.camera = camera;
+  n.perception = no_gt ? config.perception : perception::PerceptionConfig{};  // gt: sensor depth, gt traversability
+  n.topological = config.topological;
+  n.gt_metric = config.gt_metric;
+  n.tango = config.tango;
+  n.robohop = config.robohop;
+  n.arrive_distance_m = config.success_distance_m;
+  return n;
 }
 
 }  // namespace
 
-// Maps and perception of the topological goal sources, built on first use.
+// Maps and live-frame perception of the episode, built on first use and shared by its runs.
 struct EpisodeRunner::Maps {
-  std::optional<topomap::TopoMap> gt_map;
-  std::optional<topomap::TopoMap> predicted_map;
-  std::unique_ptr<perception::Segmenter> segmenter;
-  std::unique_ptr<perception::SegmentMatcher> matcher;
-  std::unique_ptr<perception::DepthSource> depth;
-  std::unique_ptr<perception::Traversability> traversability;
-  std::unique_ptr<perception::Traversability> gt_traversability;
+  std::shared_ptr<const nav::NavMap> gt_map;
+  std::shared_ptr<const nav::NavMap> predicted_map;
+  std::shared_ptr<const nav::NavPerception> gt_perception;
+  std::shared_ptr<const nav::NavPerception> predicted_perception;
 };
 
 EpisodeRunner::EpisodeRunner(const World& world, const sim::Episode& episode, const std::vector<Observation>& teach,
                              const EvalConfig& config)
     : world_(world), episode_(episode), teach_(teach), config_(config), maps_(std::make_unique<Maps>()) {
-  perception::PerceptionContext robot{episode.robot_camera, &world.scene};
-  maps_->gt_traversability = perception::makeTraversability(perception::PerceptionConfig{}, robot);
+  maps_->gt_perception = std::make_shared<const nav::NavPerception>(
+      perception::PerceptionConfig{},
+      perception::PerceptionContext{episode.robot_camera, &world.categories, std::nullopt});
 }
 
 EpisodeRunner::~EpisodeRunner() = default;
@@ -117,78 +95,55 @@ EpisodeResult EpisodeRunner::run(const RunKey& key, RunTrace* trace) {
   return r;
 }
 
+std::shared_ptr<const nav::NavMap> EpisodeRunner::teachMap(bool gt) {
+  std::shared_ptr<const nav::NavMap>& slot = gt ? maps_->gt_map : maps_->predicted_map;
+  if (slot) return slot;
+  const perception::PerceptionConfig pc = gt ? perception::PerceptionConfig{} : config_.perception;
+  const perception::PerceptionContext teach_ctx{episode_.teach_camera, &world_.categories, std::nullopt};
+  const auto segmenter = perception::makeSegmenter(pc, teach_ctx);
+  auto matcher = perception::makeSegmentMatcher(pc, teach_ctx);
+  topomap::MapMetadata meta;
+  meta.camera = episode_.teach_camera;
+  meta.perception = pc;
+  meta.source = episode_.id;
+  topomap::TopoMap map = topomap::buildMap(teach_, *segmenter, *matcher, config_.map, meta);
+  slot = std::make_shared<const nav::NavMap>(std::move(map), std::move(matcher));
+  if (!gt)  // query-time back-ends see the robot camera
+    maps_->predicted_perception = std::make_shared<const nav::NavPerception>(
+        config_.perception, perception::PerceptionContext{episode_.robot_camera, &world_.categories, std::nullopt});
+  return slot;
+}
+
 EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
   const sim::NavMesh& navmesh = world_.navmesh;
   const RunGoal goal = runGoal(episode_, navmesh, key.difficulty, key.goals);
   const CameraConfig& camera = episode_.robot_camera;
-  const bool no_gt = key.goal_source == "no-gt";
+  const nav::GoalSourceKind source = parseEnum<nav::GoalSourceKind>(key.goal_source);
+  const bool no_gt = source == nav::GoalSourceKind::kTopological;
   EpisodeResult result;
   result.key = key;
   result.perception = no_gt ? config_.perception_preset : "gt";
 
-  // Goal source for this run.
-  const perception::PerceptionContext teach_ctx{episode_.teach_camera, &world_.scene};
-  const perception::PerceptionContext robot_ctx{camera, &world_.scene};
-  std::optional<topomap::GtTopologicalGoal> gt_topological;
-  std::optional<topomap::TopologicalGoalSource> topological;
-  if (key.goal_source == "gt-topological") {
-    if (!maps_->gt_map) {
-      const perception::PerceptionConfig gt;
-      const auto seg = perception::makeSegmenter(gt, teach_ctx);
-      const auto match = perception::makeSegmentMatcher(gt, teach_ctx);
-      topomap::MapMetadata meta;
-      meta.camera = episode_.teach_camera;
-      meta.perception = gt;
-      meta.source = episode_.id;
-      maps_->gt_map = topomap::buildMap(teach_, *seg, *match, config_.map, meta);
-    }
-    gt_topological.emplace(maps_->gt_map->graph, goal.instance_id,
-                           world_.scene.instancesOfCategories(sim::badGoalCategories()));
-  } else if (no_gt) {
-    if (!maps_->predicted_map) {
-      maps_->segmenter = perception::makeSegmenter(config_.perception, teach_ctx);
-      maps_->matcher = perception::makeSegmentMatcher(config_.perception, teach_ctx);
-      topomap::MapMetadata meta;
-      meta.camera = episode_.teach_camera;
-      meta.perception = config_.perception;
-      meta.source = episode_.id;
-      maps_->predicted_map = topomap::buildMap(teach_, *maps_->segmenter, *maps_->matcher, config_.map, meta);
-      // Query-time back-ends see the robot camera.
-      maps_->segmenter = perception::makeSegmenter(config_.perception, robot_ctx);
-      maps_->depth = perception::makeDepthSource(config_.perception, robot_ctx);
-      maps_->traversability = perception::makeTraversability(config_.perception, robot_ctx);
-    }
-    const cv::Mat goal_mask = teach_.at(goal.image).instances == static_cast<int>(goal.instance_id);
-    const auto goal_node = topomap::selectGoalNode(*maps_->predicted_map, goal.image, goal_mask);
-    require(goal_node.has_value(), "could not find the goal node: no segment of teach image {} overlaps instance {}",
-            goal.image, goal.instance_id);
-    topological.emplace(*maps_->predicted_map, *maps_->matcher, goal_node->node, config_.topological,
-                        goal.start_index);
-  } else {
-    require(key.goal_source == "gt-metric", "goal source '{}': expected gt-metric, gt-topological or no-gt",
-            key.goal_source);
-  }
-  GeodesicCache geodesic(navmesh, goal.position);
-  const std::vector<std::uint32_t> gt_metric_excluded =
-      world_.scene.instancesOfCategories(config_.gt_metric.excluded_categories);
-  const auto snap = [&](const Vec3d& p) { return navmesh.snap(p); };
-
-  // Controller.
-  const bool tango = key.controller != "robohop";
-  control::TangoControllerConfig tango_config = config_.tango;
-  tango_config.auto_switch = key.controller == "tango";
-  tango_config.bev.camera_height_m = camera.height_m;  // the BEV's floor is where the robot's camera says
-  std::optional<control::TangoController> tango_controller;
-  std::optional<control::RoboHopController> robohop_controller;
-  if (tango)
-    tango_controller.emplace(tango_config, control::controllerIntrinsics(camera, tango_config.reference_compat));
-  else
-    robohop_controller.emplace(config_.robohop, config_.tango.reference_compat);
-  const Intrinsics intrinsics = Intrinsics::fromConfig(camera);
+  // The Navigator of this run: gt sources know the goal instance, no-gt finds it in the
+  // goal teach image (spec §9.1) and starts localising at the start pose's teach image.
+  const nav::NavigatorConfig nav_config = navigatorConfig(config_, key, camera, no_gt);
+  NavMeshOracle oracle(navmesh, goal.position);
+  std::shared_ptr<const nav::NavMap> map;
+  if (source != nav::GoalSourceKind::kGtMetric) map = teachMap(!no_gt);
+  const nav::NavContext context{&world_.categories, &oracle, no_gt ? maps_->predicted_perception : maps_->gt_perception};
+  const nav::NavGoal nav_goal =
+      no_gt ? nav::NavGoal::imageMask(goal.image, teach_.at(goal.image).instances == static_cast<int>(goal.instance_id))
+            : nav::NavGoal::instance(goal.instance_id);
+  nav::Navigator navigator(nav_config, map, nav_goal, context,
+                           no_gt ? std::optional<int>(goal.start_index) : std::nullopt);
+  const bool tango = nav_config.controller != nav::ControllerKind::kRoboHop;
+  control::BevConfig bev = nav_config.tango.bev;  // as the controller draws it
+  bev.camera_height_m = camera.height_m;
 
   sim::Agent agent(navmesh, episode_.teach_poses.at(goal.start_index));
   result.start_geodesic_m = navmesh.geodesicDistance(agent.pose().position, goal.position);
   std::vector<Vec3d> positions{agent.pose().position};
+  std::vector<Pose> poses{agent.pose()};
   int fallback_steps = 0, lost_steps = 0;
   Observation obs;
   for (int step = 0;; ++step) {
@@ -203,52 +158,23 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
       break;
     }
     world_.renderer.render(agent.pose(), camera, obs);
-
-    control::ControlInput input;
-    cv::Mat segment_ids;
-    topomap::GoalMask goal_mask;
-    if (no_gt) {
-      const perception::Segments segments = maps_->segmenter->segment(obs);
-      goal_mask = topological->step(obs, segments);
-      lost_steps += goal_mask.lost ? 1 : 0;
-      input.depth = maps_->depth->depth(obs);
-      input.traversable = maps_->traversability->traversable(obs, segments, input.depth);
-      input.segments = toControlSegments(goal_mask.pairs);
-      if (trace && trace->recorder) segment_ids = segments.labelImage() + 1;
-    } else {
-      if (gt_topological) {
-        goal_mask = gt_topological->goalMask(obs.instances);
-      } else {
-        const topomap::GtMetricView view{obs.instances,
-                                         obs.depth,
-                                         intrinsics,
-                                         worldFromCamera(agent.pose(), camera.height_m),
-                                         agent.pose().position,
-                                         gt_metric_excluded};
-        goal_mask = topomap::gtMetricGoalMask(
-            view, snap, [&](const Vec3d& p) { return geodesic(p); }, config_.gt_metric);
-      }
-      input.depth = obs.depth;
-      input.traversable = maps_->gt_traversability->traversable(obs, perception::Segments{}, obs.depth);
-      input.instances = obs.instances;
-      segment_ids = obs.instances;
-    }
-    input.goal_mask = goal_mask.costs;
-
-    const control::ControlOutput out = tango ? tango_controller->step(input) : robohop_controller->step(input);
-    if (tango && out.acting == control::ActingController::kRoboHop) ++fallback_steps;
-    if (trace) trace->acting.push_back(out.acting);
-    if (trace && trace->recorder) {
-      StepPanelInputs panel{obs.rgb, segment_ids, goal_mask.costs, input.traversable, cv::Mat(), ""};
-      if (tango && out.tango.bev.free.data) {
-        cv::cvtColor(control::renderControlDebug(out, tango_config.bev, 3), panel.controller, cv::COLOR_RGB2BGR);
-      }
-      panel.caption = fmt::format("step {} {} d={:.2f}m", step, control::toString(out.acting), d);
-      trace->recorder->add(composeStepPanel(panel));
-    }
-    const sim::StepResult moved = agent.apply(out.command);
+    nav::NavFrame frame;
+    frame.image = obs.rgb;
+    frame.depth = obs.depth;
+    frame.instances = obs.instances;
+    frame.pose = agent.pose();
+    const nav::NavStep s = navigator.step(frame);
+    lost_steps += s.goal.lost ? 1 : 0;
+    if (tango && s.control.acting == control::ActingController::kRoboHop) ++fallback_steps;
+    if (trace) trace->acting.push_back(s.control.acting);
+    if (trace && trace->recorder)
+      trace->recorder->add(nav::navStepPanel(
+          s, obs.rgb, no_gt ? cv::Mat() : obs.instances, bev,
+          fmt::format("step {} {} d={:.2f}m", step, control::toString(s.control.acting), d)));
+    const sim::StepResult moved = agent.apply(s.displacement);
     result.collisions += moved.collided ? 1 : 0;
     positions.push_back(agent.pose().position);
+    poses.push_back(agent.pose());
     ++result.steps;
   }
   result.path_length_m = pathLength(positions);
@@ -257,6 +183,7 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
   result.lost_fraction = result.steps > 0 ? static_cast<double>(lost_steps) / result.steps : 0.0;
   if (trace) {
     trace->positions = std::move(positions);
+    trace->poses = std::move(poses);
     trace->goal_position = goal.position;
   }
   return result;

@@ -1,9 +1,11 @@
 #pragma once
-// Runs one episode of the benchmark (spec §1 per-step loop): from the start pose of a
-// difficulty, each step checks success (geodesic <= radius), renders the robot camera,
-// computes the goal mask of the goal source, and applies the controller's command
-// through the navmesh. The maps of the topological goal sources are built from the
-// teach images once per episode and shared by its runs.
+// Runs one episode of the benchmark (spec §1 per-step loop): the simulator loop around a
+// nav::Navigator plus the metrics. From the start pose of a difficulty, each step checks
+// success (geodesic <= radius), renders the robot camera, hands the frame (with the
+// simulator's instance ids and pose for the gt goal sources) to the Navigator and
+// applies its per-step displacement through the navmesh. The maps of the topological
+// goal sources (with their features) and the live-frame back-ends are built once per
+// episode and shared by its runs.
 #include <memory>
 #include <optional>
 #include <vector>
@@ -12,7 +14,7 @@
 #include "eval/episode_result.hpp"
 #include "eval/eval_config.hpp"
 #include "eval/world.hpp"
-#include "topomap/topo_map.hpp"
+#include "nav/nav_map.hpp"
 
 namespace tango::eval {
 
@@ -21,6 +23,7 @@ class EpisodeRecorder;
 // What happened at each step of a run, for pictures and recordings.
 struct RunTrace {
   std::vector<Vec3d> positions;                     // before each step, then the final one
+  std::vector<Pose> poses;                          // the same with headings (to render the path again)
   std::vector<control::ActingController> acting;    // per step
   Vec3d goal_position = Vec3d::Zero();
   EpisodeRecorder* recorder = nullptr;              // per-step panels when set
@@ -54,6 +57,8 @@ class EpisodeRunner {
  private:
   struct Maps;
   EpisodeResult runOrThrow(const RunKey& key, RunTrace* trace);
+  // The map of the teach run with gt (gt-topological) or the configured (no-gt) back-ends.
+  std::shared_ptr<const nav::NavMap> teachMap(bool gt);
   const World& world_;
   const sim::Episode& episode_;
   const std::vector<Observation>& teach_;

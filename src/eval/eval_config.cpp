@@ -4,9 +4,19 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/error.hpp"
+#include "nav/nav_modes.hpp"
 
 namespace tango::eval {
 namespace {
+
+// Every value must be a name of E's table (core/enum_names.hpp).
+template <class E>
+void requireAllNames(const char* key, const std::vector<std::string>& values) {
+  require(!values.empty(), "eval.{} is empty: expected at least one value", key);
+  const auto& table = enumNames(E{});
+  for (const auto& v : values)
+    require(table.tryParse(v).has_value(), "eval.{} = '{}': expected one of {}", key, v, table.list(", ", true));
+}
 
 void requireAllOf(const char* key, const std::vector<std::string>& values, std::initializer_list<const char*> allowed) {
   require(!values.empty(), "eval.{} is empty: expected at least one value", key);
@@ -16,8 +26,8 @@ void requireAllOf(const char* key, const std::vector<std::string>& values, std::
 }  // namespace
 
 void EvalConfig::validate() const {
-  requireAllOf("controllers", controllers, {"robohop", "tango", "tango-noswitch"});
-  requireAllOf("goal_sources", goal_sources, {"gt-metric", "gt-topological", "no-gt"});
+  requireAllNames<nav::ControllerKind>("controllers", controllers);
+  requireAllNames<nav::GoalSourceKind>("goal_sources", goal_sources);
   requireAllOf("difficulties", difficulties, {"easy", "hard", "full"});
   requireAllOf("goals", goals, {"teach", "alt"});
   require(max_steps >= 1 && max_steps <= 100000, "eval.max_steps = {}: expected in [1, 100000]", max_steps);

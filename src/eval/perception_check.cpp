@@ -190,10 +190,10 @@ PerceptionCheck checkEpisodePerception(const World& world, const sim::Episode& e
   PerceptionCheck check;
   check.name = episode.id;
   const perception::PerceptionConfig& pc = config.perception;
-  const perception::PerceptionContext teach_ctx{episode.teach_camera, &world.scene};
-  const perception::PerceptionContext robot_ctx{episode.robot_camera, &world.scene};
+  const perception::PerceptionContext teach_ctx{episode.teach_camera, &world.categories, std::nullopt};
+  const perception::PerceptionContext robot_ctx{episode.robot_camera, &world.categories, std::nullopt};
   std::unordered_set<int> traversable_ids;
-  for (auto id : world.scene.instancesOfCategories(sim::traversableCategories()))
+  for (auto id : world.categories.idsOf(traversableCategories()))
     traversable_ids.insert(static_cast<int>(id));
 
   // Teach images: segments, features, association of the mapper's pairs, traversability.

@@ -1,6 +1,5 @@
 #pragma once
-// Per-step panels like the reference's plots (RGB, segments, goal mask, traversable
-// mask, BEV cost map with the planned path), written as PNG frames and an MP4
+// Per-step panels (nav/step_panel.hpp) written as PNG frames and an MP4
 // (OpenCV VideoWriter, mp4v). Frames go to a temporary folder that is moved into place
 // by finish(); an episode that throws leaves nothing half-written.
 #include <filesystem>
@@ -9,23 +8,14 @@
 #include <string>
 
 #include "core/atomic_file.hpp"
+#include "nav/step_panel.hpp"
 
 namespace tango::eval {
 
-struct StepPanelInputs {
-  cv::Mat rgb;          // CV_8UC3 RGB
-  cv::Mat instances;    // CV_32SC1 instance ids or segment labels (0 = none); may be empty
-  cv::Mat goal_mask;    // CV_32FC1 path-length costs, >= 99 unknown; may be empty
-  cv::Mat traversable;  // CV_8UC1 0/1; may be empty
-  cv::Mat controller;   // CV_8UC3 BGR controller picture (BEV, path); may be empty
-  std::string caption;  // e.g. "step 42  tango  v=0.05 yaw=+3.1°"
-};
-
-// One BGR panel: a 3×2 grid of tiles at the RGB size, with captions.
-cv::Mat composeStepPanel(const StepPanelInputs& inputs);
-
-// Colour-maps a goal mask: low cost bright, >= 99 grey. BGR.
-cv::Mat colorizeGoalMask(const cv::Mat& goal_mask);
+// The panels themselves are nav's (nav/step_panel.hpp).
+using nav::colorizeGoalMask;
+using nav::composeStepPanel;
+using nav::StepPanelInputs;
 
 class EpisodeRecorder {
  public:

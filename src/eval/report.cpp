@@ -17,8 +17,9 @@ namespace {
 
 // Orders rows and columns as the paper does.
 int rank(const std::string& v) {
-  static const std::vector<std::string> order{"robohop", "tango-noswitch", "tango", "gt-metric", "gt-topological",
-                                              "no-gt",   "easy",           "hard",  "full",      "teach", "alt"};
+  static const std::vector<std::string> order{"robohop", "tango-noswitch", "tango", "gt-metric",
+                                              "gt-topological", "no-gt", "topological", "easy",
+                                              "hard", "full", "teach", "alt"};
   const auto it = std::find(order.begin(), order.end(), v);
   return it == order.end() ? static_cast<int>(order.size()) : static_cast<int>(it - order.begin());
 }

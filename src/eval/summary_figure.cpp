@@ -36,7 +36,8 @@ cv::Mat drawSummaryFigure(const std::vector<GroupStats>& all) {
   for (const auto& g : all)
     if (g.goals == "teach" && g.max_steps == main_steps) groups.push_back(g);
 
-  const auto sources = ordered(groups, [](const auto& g) { return g.goal_source; }, {"gt-metric", "gt-topological", "no-gt"});
+  const auto sources = ordered(groups, [](const auto& g) { return g.goal_source; },
+                               {"gt-metric", "gt-topological", "no-gt", "topological"});
   const auto controllers = ordered(groups, [](const auto& g) { return g.controller; }, {"robohop", "tango-noswitch", "tango"});
   const auto difficulties = ordered(groups, [](const auto& g) { return g.difficulty; }, {"easy", "hard", "full"});
 

@@ -3,6 +3,7 @@
 // shared (read-only, thread-safe queries) by every episode and run in that scene.
 #include <memory>
 
+#include "core/categories.hpp"
 #include "sim/episode.hpp"
 #include "sim/navmesh.hpp"
 #include "sim/renderer.hpp"
@@ -14,6 +15,7 @@ struct World {
   sim::Scene scene;
   sim::NavMesh navmesh;
   sim::Renderer renderer;  // references `scene`: World never moves (held by pointer)
+  InstanceCategories categories;  // the scene's instance id → category (gt back-ends)
 
   World(sim::Scene scene_in, const sim::NavMeshConfig& navmesh_config, const sim::RenderConfig& render);
   World(const World&) = delete;

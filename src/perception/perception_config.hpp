@@ -4,16 +4,14 @@
 //   matcher:        gt | classical | dnn
 //   depth:          sensor | dnn
 //   traversability: gt | geometric | dnn
+#include <optional>
 #include <string>
 
 #include "core/camera.hpp"
+#include "core/categories.hpp"
 #include "perception/classical/classical_config.hpp"
 #include "perception/dnn/dnn_config.hpp"
 #include "perception/gt/gt_config.hpp"
-
-namespace tango::sim {
-struct Scene;
-}
 
 namespace tango::perception {
 
@@ -39,11 +37,13 @@ struct PerceptionConfig {
   }
 };
 
-// What back-ends may need beyond their config: the camera, and for gt back-ends the
-// simulator scene (instance id → category).
+// What back-ends may need beyond their config: the camera, its intrinsics when they are
+// not the camera's square-pixel ones (a robot's calibration), and for gt back-ends the
+// instance id → category table (the simulator scene's, eval::World::categories).
 struct PerceptionContext {
   CameraConfig camera;
-  const sim::Scene* scene = nullptr;
+  const InstanceCategories* categories = nullptr;  // not owned; outlives the back-ends made
+  std::optional<Intrinsics> intrinsics = std::nullopt;  // of camera.width × camera.height frames
 };
 
 // Presets (edit a config, STYLE.md): "gt", "classical", "dnn" as in --perception.

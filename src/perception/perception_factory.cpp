@@ -74,7 +74,7 @@ std::unique_ptr<Traversability> makeTraversability(const PerceptionConfig& confi
   config.validate();
   if (config.traversability == "gt") return makeGtTraversability(context);
   if (config.traversability == "geometric")
-    return makeGeometricTraversability(config.classical.traversability, context.camera);
+    return makeGeometricTraversability(config.classical.traversability, context.camera, context.intrinsics);
   if (config.traversability == "dnn") return makeClipTraversability(config.dnn.clip);
   fail("perception.traversability = '{}': back-end not built into this tango", config.traversability);
 }

@@ -21,6 +21,13 @@ std::vector<std::uint32_t> Scene::instancesOfCategories(const std::vector<std::s
   return ids;
 }
 
+InstanceCategories instanceCategories(const Scene& scene) {
+  std::vector<std::pair<std::uint32_t, std::string>> table;
+  table.reserve(scene.instances.size());
+  for (const auto& inst : scene.instances) table.emplace_back(inst.id, inst.category);
+  return InstanceCategories(table);
+}
+
 Eigen::AlignedBox3f Scene::bounds() const {
   Eigen::AlignedBox3f box;
   for (const auto& v : vertices) box.extend(v);
@@ -100,23 +107,6 @@ void Scene::validate() const {
                   !vertex_uvs.empty(),
               "scene '{}': instance {} uses texture image {} of {} (uvs: {})", source, inst.id, inst.texture.image,
               texture_images.size(), vertex_uvs.size());
-}
-
-const std::vector<std::string>& traversableCategories() {
-  // ORN main.py list (spec §3.6); ceilings are not traversable here.
-  static const std::vector<std::string> k{"floor",  "flooring",     "floor mat", "floor vent", "carpet", "mat",
-                                          "rug",    "doormat",      "shower floor", "pavement", "ground", "tiles"};
-  return k;
-}
-
-const std::vector<std::string>& badGoalCategories() {
-  static const std::vector<std::string> k{"ceiling", "ceiling lower"};
-  return k;
-}
-
-const std::vector<std::string>& goalCategories() {
-  static const std::vector<std::string> k{"chair", "sofa", "bed", "toilet", "tv_monitor", "plant", "table"};
-  return k;
 }
 
 }  // namespace tango::sim

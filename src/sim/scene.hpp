@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/categories.hpp"
 #include "core/geometry.hpp"
 
 namespace tango::sim {
@@ -59,9 +60,12 @@ struct Scene {
   void validate() const;
 };
 
-// Category lists of the reference (spec §3.6).
-const std::vector<std::string>& traversableCategories();  // floor, rug, carpet, ...
-const std::vector<std::string>& badGoalCategories();      // ceiling, ceiling lower
-const std::vector<std::string>& goalCategories();         // chair, sofa, bed, toilet, tv_monitor, plant, table, ...
+// Category lists of the reference (spec §3.6), kept in core for the robot side.
+using tango::badGoalCategories;
+using tango::goalCategories;
+using tango::traversableCategories;
+
+// The scene's instance id → category table (what gt back-ends need of a scene).
+InstanceCategories instanceCategories(const Scene& scene);
 
 }  // namespace tango::sim

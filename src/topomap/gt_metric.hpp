@@ -2,7 +2,7 @@
 // `gt-metric` goal source (spec §10.1): every visible instance costs the simulator
 // geodesic distance from its navigable surroundings to the goal position. The maths is
 // a free function on callbacks (snap a point to the navmesh, geodesic to the goal), so
-// it is testable without a navmesh; gtMetricGoalMask(..., NavMesh, goal) binds them.
+// it needs no simulator; eval/navmesh_oracle.hpp binds them to a navmesh.
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <functional>
@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "core/camera.hpp"
-#include "sim/navmesh.hpp"
 #include "topomap/goal_mask.hpp"
 
 namespace tango::topomap {
@@ -71,12 +70,5 @@ std::vector<InstanceCost> gtMetricInstanceCosts(const GtMetricView& view, const 
 // visible instance other than 0.
 GoalMask gtMetricGoalMask(const GtMetricView& view, const SnapFn& snap, const GeodesicToGoalFn& geodesic,
                           const GtMetricConfig& config = {});
-
-inline GoalMask gtMetricGoalMask(const GtMetricView& view, const sim::NavMesh& navmesh, const Vec3d& goal_position,
-                                 const GtMetricConfig& config = {}) {
-  return gtMetricGoalMask(
-      view, [&](const Vec3d& p) { return navmesh.snap(p); },
-      [&](const Vec3d& p) { return navmesh.geodesicDistance(p, goal_position); }, config);
-}
 
 }  // namespace tango::topomap

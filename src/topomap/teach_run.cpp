@@ -1,7 +1,5 @@
 #include "topomap/teach_run.hpp"
 
-#include "sim/dataset.hpp"
-
 #include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
@@ -10,6 +8,7 @@
 #include "core/atomic_file.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/frame_folder.hpp"
 #include "core/npy.hpp"
 #include "perception/segment_matcher.hpp"
 #include "perception/segmenter.hpp"
@@ -20,30 +19,22 @@ namespace fs = std::filesystem;
 namespace tango::topomap {
 namespace {
 std::string frameName(int i, const char* ext) { return fmt::format("{:05d}.{}", i, ext); }
-
-cv::Mat toRgb(const cv::Mat& image, const fs::path& p) {
-  require(image.depth() == CV_8U && (image.channels() == 3 || image.channels() == 4 || image.channels() == 1),
-          "'{}': expected an 8-bit RGB(A) image", p.string());
-  cv::Mat rgb;
-  const int code = image.channels() == 4 ? cv::COLOR_BGRA2RGB : image.channels() == 3 ? cv::COLOR_BGR2RGB : cv::COLOR_GRAY2RGB;
-  cv::cvtColor(image, rgb, code);
-  return rgb;
-}
 }  // namespace
+
+bool isBenchmarkEpisodeFolder(const fs::path& dir) {
+  const fs::path ep = dir / "episode.json";
+  return fs::is_regular_file(ep) && readTextFile(ep.string()).find("\"tango-episode\"") != std::string::npos;
+}
 
 TeachRun loadTeachRun(const fs::path& dir) {
   require(fs::is_directory(dir), "teach run '{}': no such folder", dir.string());
   TeachRun run;
   run.source = dir.string();
   const fs::path ep = dir / "episode.json";
-  if (fs::exists(ep) && readTextFile(ep.string()).find("\"tango-episode\"") != std::string::npos) {
-    // A benchmark episode folder (sim/dataset.hpp): its own validated loader.
-    const sim::EpisodeFolder folder = sim::loadEpisodeFolder(dir);
-    run.frames = folder.frames;
-    run.camera = folder.episode.teach_camera;
-    run.goal_instance_id = folder.episode.goal_instance_id;
-    return run;
-  }
+  // A benchmark episode folder has its own validated loader, in the simulator's stage.
+  require(!isBenchmarkEpisodeFolder(dir),
+          "'{}' is a benchmark episode folder: it is read by the simulator build of tango (eval::loadTeachFolder)",
+          dir.string());
   if (fs::exists(ep)) {
     nlohmann::json j;
     try {
@@ -63,7 +54,7 @@ TeachRun loadTeachRun(const fs::path& dir) {
     const fs::path rgb_path = dir / "images" / frameName(i, "png");
     if (!fs::exists(rgb_path)) break;
     Observation obs;
-    obs.rgb = toRgb(readImage(rgb_path), rgb_path);
+    obs.rgb = readRgbFile(rgb_path);
     require(obs.rgb.cols == run.camera.width && obs.rgb.rows == run.camera.height,
             "'{}' is {}x{}: the camera is {}x{}", rgb_path.string(), obs.rgb.cols, obs.rgb.rows, run.camera.width,
             run.camera.height);

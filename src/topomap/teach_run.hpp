@@ -5,9 +5,8 @@
 //                            (consecutive from 0; the first missing number ends the run)
 //   DIR/instances/NNNNN.png  16-bit instance ids per pixel (optional; needed by gt perception)
 //   DIR/depth/NNNNN.npy      float32 planar depth in metres (optional)
-// A benchmark episode folder (episode.json with "format": "tango-episode", see
-// sim/dataset.hpp) is read with sim::loadEpisodeFolder: teach camera and goal instance
-// from the episode. Otherwise:
+// A benchmark episode folder (episode.json with "format": "tango-episode") is the
+// simulator's (eval::loadTeachFolder reads both kinds); here it is a tango::Error. Otherwise:
 //   DIR/episode.json         optional object with
 //                              "camera": { CameraConfig keys }  (defaults where absent)
 //                              "goal_instance_id": integer     (the goal object)
@@ -32,8 +31,10 @@ struct TeachRun {
 };
 
 // tango::Error naming the file on a missing folder, no images, undecodable or
-// mismatched images, or a malformed episode.json.
+// mismatched images, a malformed episode.json or a benchmark episode folder.
 TeachRun loadTeachRun(const std::filesystem::path& dir);
+// Whether DIR/episode.json declares a benchmark episode ("format": "tango-episode").
+bool isBenchmarkEpisodeFolder(const std::filesystem::path& dir);
 // Writes the layout above (tests and tools that generate episodes).
 void saveTeachRun(const TeachRun& run, const std::filesystem::path& dir);
 

@@ -14,9 +14,15 @@ int checkedGoalImage(const TopoMap& map, int goal_node) {
 TopologicalGoalSource::TopologicalGoalSource(const TopoMap& map, const perception::SegmentMatcher& matcher,
                                              int goal_node, const TopologicalGoalConfig& config,
                                              std::optional<int> start_image)
+    : TopologicalGoalSource(map, matcher, extractMapFeatures(map, matcher), goal_node, config, start_image) {}
+
+TopologicalGoalSource::TopologicalGoalSource(
+    const TopoMap& map, const perception::SegmentMatcher& matcher,
+    std::vector<std::shared_ptr<const perception::FrameFeatures>> map_features, int goal_node,
+    const TopologicalGoalConfig& config, std::optional<int> start_image)
     : matcher_(&matcher),
       planner_(map.graph, goalTargets(map.graph, goal_node, config.planner.use_goal_nbrs)),
-      localizer_(map, matcher, extractMapFeatures(map, matcher), checkedGoalImage(map, goal_node), config.localizer,
+      localizer_(map, matcher, std::move(map_features), checkedGoalImage(map, goal_node), config.localizer,
                  start_image) {}
 
 GoalMask TopologicalGoalSource::step(const Observation& obs, const perception::Segments& segments) {

@@ -31,6 +31,11 @@ class TopologicalGoalSource {
   // the map's stored goal); its image caps the localisation window.
   TopologicalGoalSource(const TopoMap& map, const perception::SegmentMatcher& matcher, int goal_node,
                         const TopologicalGoalConfig& config = {}, std::optional<int> start_image = std::nullopt);
+  // The same with the map's features already extracted (extractMapFeatures of `map` and
+  // `matcher`), so one extraction serves every goal and episode on the map.
+  TopologicalGoalSource(const TopoMap& map, const perception::SegmentMatcher& matcher,
+                        std::vector<std::shared_ptr<const perception::FrameFeatures>> map_features, int goal_node,
+                        const TopologicalGoalConfig& config = {}, std::optional<int> start_image = std::nullopt);
 
   // One step: `segments` are the query view's segments (perception not included).
   GoalMask step(const Observation& obs, const perception::Segments& segments);

@@ -5,34 +5,18 @@
 #include <opencv2/videoio.hpp>
 
 #include "core/atomic_file.hpp"
-#include "core/error.hpp"
 #include "test_util.hpp"
 
 namespace tango::eval {
 namespace {
 
+// A 32x24 panel's inputs (composing them is tested in tests/nav/step_panel_test.cpp).
 StepPanelInputs makeInputs() {
   StepPanelInputs in;
   in.rgb = cv::Mat(24, 32, CV_8UC3, cv::Scalar(10, 200, 30));
-  in.instances = cv::Mat(24, 32, CV_32SC1, cv::Scalar(3));
   in.goal_mask = cv::Mat(24, 32, CV_32FC1, cv::Scalar(99.f));
-  in.goal_mask(cv::Rect(0, 0, 8, 8)).setTo(2.f);
-  in.traversable = cv::Mat(24, 32, CV_8UC1, cv::Scalar(1));
   in.caption = "step 1";
   return in;
-}
-
-TEST(Recorder, PanelIsThreeByTwoTiles) {
-  const cv::Mat panel = composeStepPanel(makeInputs());
-  EXPECT_EQ(panel.cols, 3 * 32);
-  EXPECT_EQ(panel.rows, 2 * 24);
-  // Unknown goal-mask pixels are grey; the low-cost corner is not.
-  const cv::Mat g = colorizeGoalMask(makeInputs().goal_mask);
-  EXPECT_EQ(g.at<cv::Vec3b>(20, 30), cv::Vec3b(90, 90, 90));
-  EXPECT_NE(g.at<cv::Vec3b>(2, 2), cv::Vec3b(90, 90, 90));
-  StepPanelInputs bad = makeInputs();
-  bad.rgb = cv::Mat();
-  EXPECT_THROW(composeStepPanel(bad), Error);
 }
 
 TEST(Recorder, WritesFramesAndReadableVideo) {

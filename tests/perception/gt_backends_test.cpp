@@ -5,7 +5,6 @@
 #include <opencv2/core.hpp>
 
 #include "core/error.hpp"
-#include "sim/scene.hpp"
 
 namespace tango::perception {
 namespace {
@@ -112,15 +111,9 @@ TEST(GtSegmentMatcher, RejectsForeignOrStaleFeatures) {
 }
 
 TEST(GtTraversability, MarksInstancesOfTraversableCategories) {
-  sim::Scene scene;
-  for (auto [id, category] : {std::pair<std::uint32_t, const char*>{5, "floor"}, {7, "chair"}, {9, "rug"}}) {
-    sim::Instance inst;
-    inst.id = id;
-    inst.category = category;
-    scene.instances.push_back(inst);
-  }
+  const InstanceCategories categories({{5, "floor"}, {7, "chair"}, {9, "rug"}});
   PerceptionContext context;
-  context.scene = &scene;
+  context.categories = &categories;
   const auto trav = makeGtTraversability(context);
   const Observation obs = makeFrame();
   const cv::Mat t = trav->traversable(obs, {}, obs.depth);
@@ -150,7 +143,7 @@ TEST(PerceptionFactory, GtPresetBuildsGtBackends) {
   EXPECT_NE(makeSegmenter(config, context), nullptr);
   EXPECT_NE(makeSegmentMatcher(config, context), nullptr);
   EXPECT_NE(makeDepthSource(config, context), nullptr);
-  EXPECT_THROW(makeTraversability(config, context), Error);  // no scene
+  EXPECT_THROW(makeTraversability(config, context), Error);  // no category table
 }
 
 }  // namespace

@@ -59,18 +59,21 @@ void checkDepth(const cv::Mat& depth, const char* what) {
 
 class GeometricTraversability final : public Traversability {
  public:
-  GeometricTraversability(const GeometricTraversabilityConfig& config, const CameraConfig& camera)
-      : config_(config), camera_(camera) {}
+  GeometricTraversability(const GeometricTraversabilityConfig& config, const CameraConfig& camera,
+                          const std::optional<Intrinsics>& intrinsics)
+      : config_(config), camera_(camera), intrinsics_(intrinsics) {}
   cv::Mat traversable(const Observation& obs, const Segments& segments, const cv::Mat& depth) const override {
     validateObservation(obs, "geometric traversability");
     require(depth.size() == obs.rgb.size(), "geometric traversability: depth is {}x{}, rgb {}x{}: expected the same",
             depth.cols, depth.rows, obs.rgb.cols, obs.rgb.rows);
+    if (intrinsics_) return geometricTraversable(depth, segments, *intrinsics_, camera_.height_m, config_);
     return geometricTraversable(depth, segments, camera_, config_);
   }
 
  private:
   GeometricTraversabilityConfig config_;
   CameraConfig camera_;
+  std::optional<Intrinsics> intrinsics_;
 };
 
 }  // namespace
@@ -187,14 +190,18 @@ cv::Mat segmentMajority(const cv::Mat& mask, const cv::Mat& depth, const Segment
 
 cv::Mat geometricTraversable(const cv::Mat& depth, const Segments& segments, const CameraConfig& camera,
                              const GeometricTraversabilityConfig& config) {
-  checkDepth(depth, "geometric traversability");
-  require(depth.cols == camera.width && depth.rows == camera.height,
-          "geometric traversability: depth is {}x{}, camera {}x{}: expected the camera's size", depth.cols,
-          depth.rows, camera.width, camera.height);
   CameraConfig physical = camera;
   physical.reference_intrinsics = false;
-  const Intrinsics k = Intrinsics::fromConfig(physical);
-  GroundPlane plane = priorGroundPlane(camera.height_m, config.camera_pitch_deg);
+  return geometricTraversable(depth, segments, Intrinsics::fromConfig(physical), camera.height_m, config);
+}
+
+cv::Mat geometricTraversable(const cv::Mat& depth, const Segments& segments, const Intrinsics& k,
+                             double camera_height_m, const GeometricTraversabilityConfig& config) {
+  checkDepth(depth, "geometric traversability");
+  require(depth.cols == k.width && depth.rows == k.height,
+          "geometric traversability: depth is {}x{}, camera {}x{}: expected the camera's size", depth.cols,
+          depth.rows, k.width, k.height);
+  GroundPlane plane = priorGroundPlane(camera_height_m, config.camera_pitch_deg);
   if (config.refine_plane)
     if (const auto refined = refineGroundPlane(depth, k, plane, config)) plane = *refined;
   const cv::Mat mask = floorMask(depth, k, plane, config.tolerance_m, config.max_range_m);
@@ -203,10 +210,15 @@ cv::Mat geometricTraversable(const cv::Mat& depth, const Segments& segments, con
 }
 
 std::unique_ptr<Traversability> makeGeometricTraversability(const GeometricTraversabilityConfig& config,
-                                                            const CameraConfig& camera) {
+                                                            const CameraConfig& camera,
+                                                            const std::optional<Intrinsics>& intrinsics) {
   config.validate();
   camera.validate();
-  return std::make_unique<GeometricTraversability>(config, camera);
+  if (intrinsics)
+    require(intrinsics->width == camera.width && intrinsics->height == camera.height,
+            "geometric traversability: intrinsics are for {}x{}, the camera is {}x{}", intrinsics->width,
+            intrinsics->height, camera.width, camera.height);
+  return std::make_unique<GeometricTraversability>(config, camera, intrinsics);
 }
 
 }  // namespace tango::perception

@@ -44,9 +44,15 @@ cv::Mat segmentMajority(const cv::Mat& mask, const cv::Mat& depth, const Segment
 // infinite / negative depth, or a depth size other than camera.width × camera.height.
 cv::Mat geometricTraversable(const cv::Mat& depth, const Segments& segments, const CameraConfig& camera,
                              const GeometricTraversabilityConfig& config);
+// The same with the camera's own intrinsics (a calibrated robot camera) mounted
+// `camera_height_m` above the floor; the depth must be intrinsics.width × height.
+cv::Mat geometricTraversable(const cv::Mat& depth, const Segments& segments, const Intrinsics& intrinsics,
+                             double camera_height_m, const GeometricTraversabilityConfig& config);
 
 // Validates both configs (tango::Error). traversable() also requires rgb and depth of one size.
+// `intrinsics`, when given, replace the camera's square-pixel ones (same image size).
 std::unique_ptr<Traversability> makeGeometricTraversability(const GeometricTraversabilityConfig& config,
-                                                            const CameraConfig& camera);
+                                                            const CameraConfig& camera,
+                                                            const std::optional<Intrinsics>& intrinsics = std::nullopt);
 
 }  // namespace tango::perception

@@ -7,7 +7,6 @@
 #include <unordered_set>
 
 #include "core/error.hpp"
-#include "sim/scene.hpp"
 
 namespace tango::perception {
 
@@ -125,8 +124,8 @@ class GtSegmentMatcher : public SegmentMatcher {
 
 class GtTraversability : public Traversability {
  public:
-  explicit GtTraversability(const sim::Scene& scene) {
-    for (auto id : scene.instancesOfCategories(sim::traversableCategories())) ids_.insert(static_cast<int>(id));
+  explicit GtTraversability(const InstanceCategories& categories) {
+    for (auto id : categories.idsOf(traversableCategories())) ids_.insert(static_cast<int>(id));
   }
 
   cv::Mat traversable(const Observation& obs, const Segments& /*segments*/, const cv::Mat& /*depth*/) const override {
@@ -168,8 +167,9 @@ std::unique_ptr<Segmenter> makeGtSegmenter(const GtConfig& config, const Percept
 std::unique_ptr<SegmentMatcher> makeGtSegmentMatcher() { return std::make_unique<GtSegmentMatcher>(); }
 
 std::unique_ptr<Traversability> makeGtTraversability(const PerceptionContext& context) {
-  require(context.scene != nullptr, "gt traversability needs the simulator scene (instance categories)");
-  return std::make_unique<GtTraversability>(*context.scene);
+  require(context.categories != nullptr,
+          "gt traversability needs the instance id -> category table (simulator frames only)");
+  return std::make_unique<GtTraversability>(*context.categories);
 }
 
 std::unique_ptr<DepthSource> makeSensorDepth() { return std::make_unique<SensorDepth>(); }

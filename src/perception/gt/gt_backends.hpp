@@ -16,7 +16,7 @@ namespace tango::perception {
 
 std::unique_ptr<Segmenter> makeGtSegmenter(const GtConfig& config, const PerceptionContext& context);
 std::unique_ptr<SegmentMatcher> makeGtSegmentMatcher();
-// Needs context.scene (tango::Error without it).
+// Needs context.categories (tango::Error without it): the table is read once.
 std::unique_ptr<Traversability> makeGtTraversability(const PerceptionContext& context);
 // Observation::depth as it is (tango::Error if the observation has none).
 std::unique_ptr<DepthSource> makeSensorDepth();

@@ -1,0 +1,206 @@
+// The Navigator's step against the sum of its components, called directly on the same
+// frames, on one core (one OpenCV thread): gt-metric (goal mask from navmesh geodesics,
+// sensor depth, gt traversability, TANGO) and classical no-gt (graph segmentation,
+// localise + plan + goal mask, sensor depth, geometric traversability, TANGO). Frames are
+// robot-camera views along a generated episode's teach poses (4 per pose, as the agent
+// moves 0.05 m per step), rendered once outside the timing.
+//
+// Each iteration times one component step and one Navigator step on the same frame,
+// alternately, so drift on a shared machine hits both alike; the counters give the
+// per-step times and the Navigator's overhead in percent.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+
+#include "control/tango_controller.hpp"
+#include "eval/navmesh_oracle.hpp"
+#include "eval/world.hpp"
+#include "nav/navigator.hpp"
+#include "perception/depth_source.hpp"
+#include "perception/segmenter.hpp"
+#include "perception/traversability.hpp"
+#include "sim/episode_generator.hpp"
+#include "sim/house_generator.hpp"
+#include "topomap/map_builder.hpp"
+#include "topomap/topological_goal.hpp"
+
+namespace tango {
+namespace {
+
+constexpr int kViewsPerPose = 4;
+
+struct Fixture {
+  std::shared_ptr<const eval::World> world;
+  sim::Episode episode;
+  std::vector<Observation> teach;
+  std::vector<Observation> views;
+  std::vector<Pose> poses;
+  Fixture() {
+    world = std::make_shared<const eval::World>(sim::generateHouse(3), sim::NavMeshConfig{}, sim::RenderConfig{});
+    const sim::EpisodeSceneContext ctx{world->scene, world->navmesh, world->renderer, {}, "bench"};
+    episode = sim::generateEpisodes(ctx, 1, 7, sim::EpisodeConfig{}).at(0);
+    teach = sim::renderTeachRun(world->renderer, episode);
+    for (std::size_t i = 0; i + 1 < episode.teach_poses.size(); ++i)
+      for (int k = 0; k < kViewsPerPose; ++k) {
+        const Pose& a = episode.teach_poses[i];
+        const Pose& b = episode.teach_poses[i + 1];
+        const double t = static_cast<double>(k) / kViewsPerPose;
+        poses.push_back({a.position + t * (b.position - a.position), a.yaw_rad + t * wrapAngle(b.yaw_rad - a.yaw_rad)});
+        views.emplace_back();
+        world->renderer.render(poses.back(), episode.robot_camera, views.back());
+      }
+  }
+  nav::NavFrame frame(std::size_t j) const {
+    nav::NavFrame f;
+    f.image = views[j].rgb;
+    f.depth = views[j].depth;
+    f.instances = views[j].instances;
+    f.pose = poses[j];
+    return f;
+  }
+};
+
+const Fixture& fixture() {
+  static const Fixture f;
+  return f;
+}
+
+using Clock = std::chrono::steady_clock;
+
+// Runs `components(j)` and `navigator(j)` on frame j, alternately, and reports both.
+template <class Components, class Nav, class Reset>
+void compare(benchmark::State& state, Components components, Nav navigator, Reset reset) {
+  const std::size_t n = fixture().views.size();
+  double parts_s = 0, nav_s = 0;
+  std::size_t j = 0;
+  for (auto _ : state) {
+    if (j == n) {  // back to the start: a fresh episode for both
+      reset();
+      j = 0;
+    }
+    const auto t0 = Clock::now();
+    components(j);
+    const auto t1 = Clock::now();
+    navigator(j);
+    const auto t2 = Clock::now();
+    parts_s += std::chrono::duration<double>(t1 - t0).count();
+    nav_s += std::chrono::duration<double>(t2 - t1).count();
+    ++j;
+  }
+  const double steps = static_cast<double>(state.iterations());
+  state.counters["components_ms"] = 1e3 * parts_s / steps;
+  state.counters["navigator_ms"] = 1e3 * nav_s / steps;
+  state.counters["overhead_pct"] = 100.0 * (nav_s / parts_s - 1.0);
+}
+
+nav::NavigatorConfig navigatorConfig(nav::GoalSourceKind source, const perception::PerceptionConfig& perception) {
+  nav::NavigatorConfig c;
+  c.goal_source = source;
+  c.camera = fixture().episode.robot_camera;
+  c.perception = perception;
+  return c;
+}
+
+void BM_GtMetricStep(benchmark::State& state) {
+  const Fixture& f = fixture();
+  const CameraConfig& camera = f.episode.robot_camera;
+  const perception::PerceptionConfig gt;
+  const perception::PerceptionContext ctx{camera, &f.world->categories};
+  const auto depth = perception::makeDepthSource(gt, ctx);
+  const auto traversability = perception::makeTraversability(gt, ctx);
+  const nav::NavigatorConfig config = navigatorConfig(nav::GoalSourceKind::kGtMetric, gt);
+  control::TangoControllerConfig tango = config.tango;
+  tango.bev.camera_height_m = camera.height_m;
+  auto controller = std::make_unique<control::TangoController>(tango, control::controllerIntrinsics(camera, false));
+  const Intrinsics k = Intrinsics::fromConfig(camera);
+  const auto excluded = f.world->categories.idsOf(config.gt_metric.excluded_categories);
+  auto parts_oracle = std::make_unique<eval::NavMeshOracle>(f.world->navmesh, f.episode.goal_position);
+  auto nav_oracle = std::make_unique<eval::NavMeshOracle>(f.world->navmesh, f.episode.goal_position);
+  const auto makeNavigator = [&] {
+    return std::make_unique<nav::Navigator>(config, nullptr, nav::NavGoal::instance(f.episode.goal_instance_id),
+                                            nav::NavContext{&f.world->categories, nav_oracle.get()});
+  };
+  auto navigator = makeNavigator();
+  compare(
+      state,
+      [&](std::size_t j) {
+        const Observation& obs = f.views[j];
+        const topomap::GtMetricView view{obs.instances, obs.depth, k, worldFromCamera(f.poses[j], camera.height_m),
+                                         f.poses[j].position, excluded};
+        const topomap::GoalMask mask = topomap::gtMetricGoalMask(
+            view, [&](const Vec3d& p) { return parts_oracle->snap(p); },
+            [&](const Vec3d& p) { return parts_oracle->geodesicToGoal(p); }, config.gt_metric);
+        control::ControlInput in;
+        in.depth = depth->depth(obs);
+        in.traversable = traversability->traversable(obs, perception::Segments{}, in.depth);
+        in.goal_mask = mask.costs;
+        in.instances = obs.instances;
+        benchmark::DoNotOptimize(controller->step(in));
+      },
+      [&](std::size_t j) { benchmark::DoNotOptimize(navigator->step(f.frame(j))); },
+      [&] {
+        controller->reset();
+        navigator->reset();
+      });
+}
+BENCHMARK(BM_GtMetricStep)->Unit(benchmark::kMillisecond)->Iterations(400);
+
+void BM_ClassicalNoGtStep(benchmark::State& state) {
+  const Fixture& f = fixture();
+  const CameraConfig& camera = f.episode.robot_camera;
+  const perception::PerceptionConfig classical = perception::perceptionPreset("classical");
+  const perception::PerceptionContext teach_ctx{f.episode.teach_camera, &f.world->categories};
+  const perception::PerceptionContext robot_ctx{camera, &f.world->categories};
+  auto matcher = perception::makeSegmentMatcher(classical, teach_ctx);
+  topomap::MapMetadata meta;
+  meta.camera = f.episode.teach_camera;
+  meta.perception = classical;
+  const auto teach_segmenter = perception::makeSegmenter(classical, teach_ctx);
+  const auto map = std::make_shared<const nav::NavMap>(
+      topomap::buildMap(f.teach, *teach_segmenter, *matcher, {}, meta), std::move(matcher));
+  const cv::Mat goal_mask = f.teach.back().instances == static_cast<int>(f.episode.goal_instance_id);
+  const int goal_image = map->map().imageCount() - 1;
+  const int goal_node = topomap::selectGoalNode(map->map(), goal_image, goal_mask)->node;
+  const nav::NavigatorConfig config = navigatorConfig(nav::GoalSourceKind::kTopological, classical);
+  // The components, as the episode runner called them before the Navigator.
+  const auto segmenter = perception::makeSegmenter(classical, robot_ctx);
+  const auto depth = perception::makeDepthSource(classical, robot_ctx);
+  const auto traversability = perception::makeTraversability(classical, robot_ctx);
+  control::TangoControllerConfig tango = config.tango;
+  tango.bev.camera_height_m = camera.height_m;
+  auto controller = std::make_unique<control::TangoController>(tango, control::controllerIntrinsics(camera, false));
+  const auto makeSource = [&] {
+    return std::make_unique<topomap::TopologicalGoalSource>(map->map(), map->matcher(), map->features(), goal_node,
+                                                            config.topological, 0);
+  };
+  auto source = makeSource();
+  auto navigator = std::make_unique<nav::Navigator>(config, map, nav::NavGoal::mapNode(goal_node),
+                                                    nav::NavContext{&f.world->categories}, 0);
+  compare(
+      state,
+      [&](std::size_t j) {
+        const Observation& obs = f.views[j];
+        const perception::Segments segments = segmenter->segment(obs);
+        const topomap::GoalMask mask = source->step(obs, segments);
+        control::ControlInput in;
+        in.depth = depth->depth(obs);
+        in.traversable = traversability->traversable(obs, segments, in.depth);
+        in.goal_mask = mask.costs;
+        std::vector<control::SegmentCost> pairs;
+        for (const auto& p : mask.pairs) pairs.push_back({p.cost, p.centroid.x(), p.centroid.y()});
+        in.segments = std::move(pairs);
+        benchmark::DoNotOptimize(controller->step(in));
+      },
+      [&](std::size_t j) { benchmark::DoNotOptimize(navigator->step(f.frame(j))); },
+      [&] {
+        source = makeSource();
+        controller->reset();
+        navigator->reset(0);
+      });
+}
+BENCHMARK(BM_ClassicalNoGtStep)->Unit(benchmark::kMillisecond)->Iterations(120);
+
+}  // namespace
+}  // namespace tango
+
+#include "one_core_main.hpp"

@@ -1,0 +1,15 @@
+#include "topomap/map_settings.hpp"
+
+#include "core/config.hpp"
+
+namespace tango::topomap {
+
+MapSettings loadMapSettings(const std::string& preset, const std::string& path,
+                            const std::vector<std::string>& overrides) {
+  MapSettings settings;
+  settings.perception = perception::perceptionPreset(preset);
+  applyFileAndOverrides(settings, path, overrides);
+  return settings;
+}
+
+}  // namespace tango::topomap
