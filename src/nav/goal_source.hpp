@@ -40,8 +40,8 @@ struct GoalStep {
   LocalizationStatus status = LocalizationStatus::kLocalized;
   std::optional<int> image;        // teach-image estimate (topological)
   std::optional<int> path_length;  // graph path length to the goal from the closest associated object
-  bool at_goal_image = false;      // localised with the goal's teach image in the window and the goal
-                                   // seen (gt sources: the goal object visible)
+  bool at_goal_image = false;      // localised within loc_radius images of the goal's teach image with the
+                                   // goal seen (gt sources: the goal object visible)
   cv::Mat goal_pixels;             // CV_8UC1 nonzero where the goal is seen (topological: the segments of
                                    // path length 0); empty when not seen
 };

@@ -43,7 +43,9 @@ class TopologicalSource final : public GoalSource {
     // The goal in view: the segments of path length 0, i.e. matched to the planner's targets
     // (the goal node, its same-image neighbours with use_goal_nbrs) or to nodes joined to them
     // by inter-image edges, the same objects in earlier teach images; what the controller
-    // steers to. It counts as at the goal image when that image was in this step's window.
+    // steers to. It counts as at the goal image when the estimate's localisation window
+    // (loc_radius images) reaches that image; not the window searched, which is the whole
+    // map on a first step without a start image.
     for (const auto& seg : out.mask.segments) {
       if (seg.cost != 0.f) continue;
       const perception::Segment& s = frame.segments.items.at(static_cast<std::size_t>(seg.segment));
@@ -51,7 +53,7 @@ class TopologicalSource final : public GoalSource {
       out.goal_pixels(s.bbox).setTo(255, s.mask);
     }
     const int goal_image = map_->map().graph.node(goal_node_).image;
-    out.at_goal_image = goal_image >= loc.window_begin && goal_image < loc.window_end && !out.goal_pixels.empty();
+    out.at_goal_image = goal_image - loc.image <= config_.localizer.loc_radius && !out.goal_pixels.empty();
     return out;
   }
 
