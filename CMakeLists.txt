@@ -23,6 +23,13 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
+# Reference episode archives (sim only). pkg-config: Debian's libzip CMake config also
+# wants the zipcmp/zipmerge tools (another package).
+if(TANGO_WITH_SIM)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+  find_package(ZLIB REQUIRED)    # habitat-lab .json.gz episode files
+endif()
 find_package(Threads REQUIRED)
 if(TANGO_WITH_SIM)
   find_package(TBB REQUIRED)

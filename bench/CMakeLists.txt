@@ -1,7 +1,7 @@
 # One Google Benchmark program per hot path: bench/<name>_bench.cpp → bench_<name>. The
 # robot build (TANGO_WITH_SIM=OFF) builds those that need no simulator.
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
-set(sim_benches dataset eval nav navmesh render)
+set(sim_benches dataset eval nav navmesh render scan_import)
 if(TANGO_WITH_SIM)
   set(bench_libs tango::eval)
 else()
@@ -15,4 +15,6 @@ foreach(src ${bench_sources})
   endif()
   add_executable(bench_${name} ${src})
   target_link_libraries(bench_${name} PRIVATE ${bench_libs} benchmark::benchmark)
+  # Fixture writers (tests/sim/*_fixtures.hpp) make the benchmarks' large scenes.
+  target_include_directories(bench_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endforeach()

@@ -19,7 +19,7 @@ tango_add_stage(nav
 if(TANGO_WITH_SIM)
   tango_add_stage(sim
     DEPS tango::core TBB::tbb
-    PRIVATE_DEPS recast::recast assimp::assimp nlohmann_json::nlohmann_json yaml-cpp)
+    PRIVATE_DEPS recast::recast assimp::assimp nlohmann_json::nlohmann_json yaml-cpp PkgConfig::LIBZIP ZLIB::ZLIB)
   tango_add_stage(eval
     DEPS tango::nav tango::control tango::topomap tango::perception tango::sim TBB::tbb
     PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp)
