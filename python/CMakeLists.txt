@@ -43,6 +43,13 @@ if(TANGO_BUILD_TESTS)
   add_test(NAME python_tests
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(python_tests PROPERTIES ENVIRONMENT
-    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;TANGO_EXE=$<TARGET_FILE:tango>")
+  set(python_test_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python;TANGO_EXE=$<TARGET_FILE:tango>")
+  if(TANGO_SANITIZE)
+    # The interpreter is not sanitized: preload the runtime; CPython's own allocations
+    # at exit are not ours, so leak checking is off for this test only.
+    list(APPEND python_test_env "LD_PRELOAD=${TANGO_ASAN_RUNTIME}"
+         "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:abort_on_error=1"
+         "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
+  endif()
+  set_tests_properties(python_tests PROPERTIES ENVIRONMENT "${python_test_env}")
 endif()

@@ -15,6 +15,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
   python3-onnx                           # only to generate tiny ONNX test models
+  clang libclang-rt-14-dev               # make check-sanitize / make fuzz: ASan, UBSan, libFuzzer runtimes
 )
 
 missing=()

@@ -9,9 +9,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <string>
+
+#include "core/error.hpp"
 
 namespace tango::test {
 
@@ -43,6 +46,17 @@ inline const std::filesystem::path& processFixtureDir(const std::string& name) {
     std::filesystem::create_directories(d.path);
   }
   return d.path;
+}
+
+// The message of the tango::Error `f` throws; a test failure (and "") if it throws none.
+inline std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected a tango::Error";
+  return "";
 }
 
 inline std::string readBytes(const std::filesystem::path& p) {

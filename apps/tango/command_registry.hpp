@@ -15,6 +15,12 @@ struct CommandRegistrar {
   CommandRegistrar(std::string name, CommandSetup setup);
 };
 
+// Adds every registered group, then checkOptionValues.
 void setupAllCommands(CLI::App& app);
+
+// Adds to every option of `app` and its subcommands the checks of its type
+// (option_checks.cpp): integers plain decimal (unsigned ones non-negative and < 2^64),
+// floating-point values finite, text values non-empty.
+void checkOptionValues(CLI::App& app);
 
 }  // namespace tango::app

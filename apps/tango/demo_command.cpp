@@ -7,6 +7,7 @@
 
 #include "command_registry.hpp"
 #include "core/error.hpp"
+#include "core/output_dir.hpp"
 #include "core/progress.hpp"
 #include "eval/evaluation.hpp"
 #include "eval/report.hpp"
@@ -26,22 +27,19 @@ struct DemoOptions {
 
 namespace fs = std::filesystem;
 
-// Removes an earlier demo's `dir` so every run is fresh: a dataset or results kept from
-// another tango version or other options would be reused silently. Only folders that
-// hold one of `marks` (what the demo writes there) are removed.
-void clearEarlierOutput(const fs::path& dir, std::initializer_list<const char*> marks) {
-  if (!fs::exists(dir)) return;
-  bool ours = fs::is_directory(dir) && fs::is_empty(dir);
-  for (const char* m : marks) ours = ours || fs::exists(dir / m);
-  require(ours, "demo output '{}' exists and is not an earlier demo's: choose another --out", dir.string());
+// An earlier demo's eval/ is removed so every run is fresh (results kept from another
+// tango version or other options would be resumed silently); dataset/ is replaced by
+// makeDataset. Both only when they are what a demo wrote (their markers, output_dir.hpp).
+void clearEarlierEval(const fs::path& dir) {
+  requireReplaceable(dir, eval::kEvalKind);
   fs::remove_all(dir);
 }
 
 void runDemo(const DemoOptions& o) {
   const fs::path out = o.out;
   const fs::path dataset = out / "dataset";
-  clearEarlierOutput(dataset, {"dataset.json"});
-  clearEarlierOutput(out / "eval", {"results.jsonl", "config.yaml"});
+  requireReplaceable(dataset, sim::kDatasetKind);  // before anything is removed
+  clearEarlierEval(out / "eval");
   sim::DatasetConfig dc;
   dc.houses = o.houses;
   dc.episodes_per_house = o.episodes_per_house;

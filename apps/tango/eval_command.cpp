@@ -9,6 +9,7 @@
 
 #include "command_registry.hpp"
 #include "core/error.hpp"
+#include "core/output_dir.hpp"
 #include "core/progress.hpp"
 #include "eval/evaluation.hpp"
 #include "eval/report.hpp"
@@ -49,13 +50,17 @@ void runEval(const EvalOptions& o) {
 
   std::filesystem::path dataset = o.dataset;
   if (o.generate) {
+    // OUT is the results folder: claimed before OUT/dataset is made inside it.
+    claimOutputDir(o.out, eval::kEvalKind);
     dataset = std::filesystem::path(o.out) / "dataset";
-    if (!std::filesystem::exists(dataset / "dataset.json")) {
-      sim::DatasetConfig dc;
-      dc.houses = *o.generate;
-      dc.episodes_per_house = o.episodes_per_house;
-      dc.seed = o.seed;
-      dc.validate();
+    sim::DatasetConfig dc;
+    dc.houses = *o.generate;
+    dc.episodes_per_house = o.episodes_per_house;
+    dc.seed = o.seed;
+    dc.validate();
+    if (isOutputDir(dataset, sim::kDatasetKind)) {
+      sim::requireDatasetMadeWith(dataset, dc);  // resuming: the same dataset or none
+    } else {
       ProgressBar bar(static_cast<std::size_t>(dc.houses) * dc.episodes_per_house, "dataset", !o.quiet);
       sim::makeDataset(dataset, dc, [&] { bar.tick(); });
     }

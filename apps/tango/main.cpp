@@ -1,10 +1,10 @@
-// `tango`: thin CLI over the library. Every failure on bad input is one line on stderr
-// and a non-zero exit.
+// `tango`: thin CLI over the library. Exit status: 0 success; 1 a user error (bad input,
+// bad option, a path the system refuses): one "tango: error: ..." line on stderr; 70 an
+// internal error (a bug in tango), reported as such.
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
 #include <map>
-#include <opencv2/core.hpp>
 
 #include "command_registry.hpp"
 #include "core/error.hpp"
@@ -15,6 +15,15 @@ std::map<std::string, CommandSetup>& registry() {
   static std::map<std::string, CommandSetup> r;
   return r;
 }
+
+// One line of at most ~2000 characters: messages may quote a huge argument or a
+// library's multi-line text. The end is kept too: it often says why.
+std::string oneLine(std::string message) {
+  for (char& c : message)
+    if (c == '\n' || c == '\r') c = ' ';
+  if (message.size() > 2000) message = message.substr(0, 1400) + " ... " + message.substr(message.size() - 500);
+  return message;
+}
 }  // namespace
 
 CommandRegistrar::CommandRegistrar(std::string name, CommandSetup setup) {
@@ -23,31 +32,41 @@ CommandRegistrar::CommandRegistrar(std::string name, CommandSetup setup) {
 
 void setupAllCommands(CLI::App& app) {
   for (auto& [name, setup] : registry()) setup(app);
+  checkOptionValues(app);
+}
+
+int reportUserError(const std::string& message) {
+  std::fprintf(stderr, "tango: error: %s\n", oneLine(message).c_str());
+  return kExitUserError;
 }
 
 }  // namespace tango::app
 
 int main(int argc, char** argv) {
+  using namespace tango;
   CLI::App app{"tango: object-level topometric visual navigation (TANGO, ICRA 2025)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "tango 0.1.0");
   bool verbose = false;
   app.add_flag("-v,--verbose", verbose, "debug logging");
   app.parse_complete_callback([&] { spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info); });
-  tango::app::setupAllCommands(app);
+  app::setupAllCommands(app);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
-  } catch (const tango::Error& e) {
-    std::fprintf(stderr, "tango: error: %s\n", e.what());
-    return 1;
-  } catch (const cv::Exception& e) {
-    std::fprintf(stderr, "tango: error: OpenCV: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "tango: internal error: %s\n", e.what());
-    return 2;
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return app::reportUserError(std::string(e.what()) + " (run with --help for the options)");
+  } catch (...) {
+    const ErrorReport report = describeError(std::current_exception());
+    if (!report.internal) return app::reportUserError(report.message);
+    std::fprintf(stderr, "tango: internal error (a bug in tango, not in your input; please report it with the "
+                         "command line): %s\n", app::oneLine(report.message).c_str());
+    return kExitInternalError;
   }
   return 0;
 }

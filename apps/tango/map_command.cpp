@@ -5,6 +5,7 @@
 
 #include "command_registry.hpp"
 #include "core/atomic_file.hpp"
+#include "core/output_dir.hpp"
 #include "core/progress.hpp"
 #include "topomap/map_drawing.hpp"
 #include "topomap/map_io.hpp"
@@ -25,6 +26,7 @@ struct ShowArgs {
 };
 
 void runBuild(const BuildArgs& a) {
+  requireReplaceable(a.out, topomap::kMapMagic);  // before the work, not after it
   const topomap::TeachRun run = topomap::loadTeachRun(a.episode);
   ProgressBar bar(2 * run.frames.size(), "map build", !a.quiet);
   std::size_t reported = 0;

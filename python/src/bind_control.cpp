@@ -40,11 +40,11 @@ std::vector<SegmentCost> segmentCostsFromPython(const py::handle& obj) {
 StepArrays stepArrays(const py::object& depth, const py::object& traversable, const py::array& goal_mask,
                       const py::object& segments, const py::object& instances) {
   StepArrays a;
-  if (!depth.is_none()) a.input.depth = matFromArray(depth.cast<py::array>(), "depth", &a.keep[0]);
+  if (!depth.is_none()) a.input.depth = matFromArray(asArray(depth, "depth"), "depth", &a.keep[0]);
   if (!traversable.is_none())
-    a.input.traversable = matFromArray(traversable.cast<py::array>(), "traversable", &a.keep[1]);
+    a.input.traversable = matFromArray(asArray(traversable, "traversable"), "traversable", &a.keep[1]);
   a.input.goal_mask = matFromArray(goal_mask, "goal_mask", &a.keep[2]);
-  if (!instances.is_none()) a.input.instances = matFromArray(instances.cast<py::array>(), "instances", &a.keep[3]);
+  if (!instances.is_none()) a.input.instances = matFromArray(asArray(instances, "instances"), "instances", &a.keep[3]);
   if (!segments.is_none()) a.input.segments = segmentCostsFromPython(segments);
   return a;
 }

@@ -100,9 +100,9 @@ void bindCore(py::module_& m) {
              Observation obs;
              py::object keep;
              obs.rgb = matFromArray(rgb, "rgb", &keep).clone();
-             if (!depth.is_none()) obs.depth = matFromArray(depth.cast<py::array>(), "depth", &keep).clone();
+             if (!depth.is_none()) obs.depth = matFromArray(asArray(depth, "depth"), "depth", &keep).clone();
              if (!instances.is_none())
-               obs.instances = matFromArray(instances.cast<py::array>(), "instances", &keep).clone();
+               obs.instances = matFromArray(asArray(instances, "instances"), "instances", &keep).clone();
              validateObservation(obs, "Observation");
              return obs;
            }),

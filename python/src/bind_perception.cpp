@@ -177,7 +177,7 @@ void bindPerception(py::module_& parent) {
           [](const Backend<Traversability>& b, const Observation& obs, const Segments& segments,
              const py::object& depth) {
             py::object keep;
-            const cv::Mat d = depth.is_none() ? obs.depth : matFromArray(depth.cast<py::array>(), "depth", &keep);
+            const cv::Mat d = depth.is_none() ? obs.depth : matFromArray(asArray(depth, "depth"), "depth", &keep);
             return arrayFromMat(b.impl->traversable(obs, segments, d));
           },
           py::arg("observation"), py::arg("segments") = Segments{}, py::arg("depth") = py::none(),

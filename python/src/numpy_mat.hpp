@@ -1,8 +1,9 @@
 #pragma once
 // cv::Mat ↔ numpy without copies where possible, for every binding that passes images.
 // - matFromArray: a Mat header over the array's memory (no copy) when the array is
-//   C-contiguous; otherwise over a contiguous copy kept alive in `keep`. The Mat is
-//   valid while the array (or `keep`) lives: use it within the bound call.
+//   C-contiguous in native byte order; otherwise over such a copy kept alive in `keep`
+//   (big-endian arrays are converted, not reinterpreted). The Mat is valid while the array
+//   (or `keep`) lives: use it within the bound call. At most kMaxImagePixels pixels.
 // - arrayFromMat: a numpy array over the Mat's pixels (no copy when the Mat is
 //   continuous), owning a Mat reference through a capsule, so the pixels live as long
 //   as the array does.
@@ -15,6 +16,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/image_io.hpp"
 
 namespace tango::py_bind {
 namespace py = pybind11;
@@ -46,6 +48,14 @@ inline py::dtype dtypeOfCvDepth(int depth) {
   }
 }
 
+// `obj` as a numpy array; TypeError (not RuntimeError) naming `what` if it is none.
+inline py::array asArray(const py::handle& obj, const char* what) {
+  if (!py::isinstance<py::array>(obj))
+    throw py::type_error(fmt::format("{}: expected a numpy array, got {}", what,
+                                     py::str(obj.get_type().attr("__name__")).cast<std::string>()));
+  return py::reinterpret_borrow<py::array>(obj);
+}
+
 inline cv::Mat matFromArray(const py::array& array, const char* what, py::object* keep = nullptr) {
   require(array.ndim() == 2 || array.ndim() == 3, "{}: array of {} dimensions: expected (H, W) or (H, W, C)", what,
           array.ndim());
@@ -53,13 +63,28 @@ inline cv::Mat matFromArray(const py::array& array, const char* what, py::object
   require(channels >= 1 && channels <= 4, "{}: array with {} channels: expected 1 to 4", what, channels);
   require(array.shape(0) > 0 && array.shape(1) > 0, "{}: empty array of shape ({}, {})", what, array.shape(0),
           array.shape(1));
+  // Checked before any copy: a zero-stride view (np.broadcast_to) can describe far more
+  // pixels than memory holds, and cv::Mat sizes are ints.
+  require(array.shape(0) <= kMaxImagePixels && array.shape(1) <= kMaxImagePixels &&
+              static_cast<long long>(array.shape(0)) * array.shape(1) <= kMaxImagePixels,
+          "{}: array of {} x {} pixels: expected at most {} pixels", what, array.shape(0), array.shape(1),
+          kMaxImagePixels);
   const int depth = cvDepthOfDtype(array.dtype(), what);
+  // Non-native byte order would be read as garbage (a big-endian float as another number).
+  const bool native = array.dtype().attr("isnative").cast<bool>();
+  const bool c_contiguous = (array.flags() & py::array::c_style) != 0;
   py::array contiguous = array;
-  if (!(array.flags() & py::array::c_style)) {
-    contiguous = py::array::ensure(array, py::array::c_style | py::array::forcecast);
-    require(keep != nullptr, "{}: array is not C-contiguous: pass np.ascontiguousarray(a)", what);
+  if (!c_contiguous || !native) {
+    require(keep != nullptr, "{}: array is not C-contiguous in native byte order: pass np.ascontiguousarray(a, "
+            "dtype=a.dtype.newbyteorder('='))", what);
+    // numpy makes the copy; a failure raises its own Python exception (MemoryError).
+    contiguous = py::module_::import("numpy").attr("ascontiguousarray")(
+        array, array.dtype().attr("newbyteorder")("=")).cast<py::array>();
     *keep = contiguous;
   }
+  invariant(contiguous && contiguous.ndim() == array.ndim() && (contiguous.flags() & py::array::c_style) &&
+                contiguous.dtype().attr("isnative").cast<bool>(),
+            "{}: numpy returned no C-contiguous native copy", what);
   return cv::Mat(static_cast<int>(contiguous.shape(0)), static_cast<int>(contiguous.shape(1)),
                  CV_MAKETYPE(depth, channels), const_cast<void*>(contiguous.data()));
 }

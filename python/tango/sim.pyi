@@ -79,6 +79,7 @@ class MeshImportOptions:
     join_identical_vertices: bool
     category_file: str
     timeout_s: float
+    max_memory_mb: int
     def __init__(self, **kwargs: Any) -> None: ...
     def to_dict(self) -> dict[str, Any]: ...
     @staticmethod

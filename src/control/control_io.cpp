@@ -1,7 +1,7 @@
 #include "control/control_io.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <opencv2/core.hpp>
@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/file_io.hpp"
 #include "core/npy.hpp"
 
 namespace tango::control {
@@ -38,6 +39,8 @@ bool isInteger(int depth) { return depth == CV_8U || depth == CV_8S || depth == 
 cv::Mat loadControlArray(const std::filesystem::path& path, ArrayKind kind, double png_depth_scale) {
   const std::string ext = lowerExtension(path);
   const std::string p = path.string();
+  require(std::isfinite(png_depth_scale) && png_depth_scale > 0, "depth scale = {}: expected > 0 metres per unit",
+          png_depth_scale);
   cv::Mat raw;
   if (ext == ".npy") raw = readNpy(path);
   else if (ext == ".png" || ext == ".tif" || ext == ".tiff") raw = readImage(path);
@@ -84,19 +87,22 @@ void loadSegmentsInput(const std::filesystem::path& path, ControlInput& input) {
     input.instances = loadControlArray(path, ArrayKind::kInstances);
     return;
   }
-  std::ifstream in(path);
-  require(in.good(), "cannot read '{}': file missing or unreadable", p);
+  const std::string text = readTextFile(p);
   std::vector<SegmentCost> segs;
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
+  std::size_t start = 0;
+  for (int n = 1; start < text.size(); ++n) {
+    const std::size_t nl = std::min(text.find('\n', start), text.size());
+    std::string line = text.substr(start, nl - start);
+    start = nl + 1;
     if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
     for (char& ch : line)
       if (ch == ',') ch = ' ';
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank or comment only
     std::istringstream ls(line);
     SegmentCost s;
-    if (!(ls >> s.cost)) continue;  // blank line
     std::string extra;
-    require(static_cast<bool>(ls >> s.x >> s.y) && !(ls >> extra), "'{}' line {}: expected 'cost x y'", p, n);
+    require(static_cast<bool>(ls >> s.cost >> s.x >> s.y) && !(ls >> extra), "'{}' line {}: '{}': expected 'cost x y'",
+            p, n, line.substr(0, 80));
     segs.push_back(s);
   }
   input.segments = std::move(segs);

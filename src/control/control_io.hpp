@@ -19,11 +19,12 @@ enum class ArrayKind {
 // Reads one input array by its extension (.npy, .png, .tif/.tiff) and converts it to what
 // ControlInput expects. tango::Error naming the file on a missing or corrupt file, more
 // than one channel, or a type that does not fit `kind`. png_depth_scale: metres per unit
-// of a 16-bit depth PNG or u2 npy (0.001: millimetres).
+// of a 16-bit depth PNG or u2 npy (0.001: millimetres); tango::Error unless finite and > 0.
 cv::Mat loadControlArray(const std::filesystem::path& path, ArrayKind kind, double png_depth_scale = 0.001);
 
 // Reads RoboHop's segment input into `input`: an (N, 3) float .npy or a text file with one
-// "cost x y" line per segment (x = col, y = row; '#' starts a comment) → input.segments;
+// "cost x y" line per segment (x = col, y = row; '#' starts a comment; any other
+// non-blank line is a tango::Error naming it) → input.segments;
 // an integer image of the goal mask's size (.npy or .png) → input.instances.
 void loadSegmentsInput(const std::filesystem::path& path, ControlInput& input);
 

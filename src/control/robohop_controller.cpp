@@ -122,6 +122,10 @@ Command roboHopCommand(const std::vector<SegmentCost>& segments, int image_width
   for (const SegmentCost& s : segments) {
     require(std::isfinite(s.cost) && std::isfinite(s.x) && std::isfinite(s.y),
             "RoboHop segment cost {} centroid ({}, {}): expected finite values", s.cost, s.x, s.y);
+    // A centroid is a mean pixel, so it lies in the image; one outside would steer
+    // without bound (yaw grows with the offset).
+    require(s.x >= 0 && s.x <= image_width - 1 && s.y >= 0, "RoboHop segment centroid ({}, {}): expected a pixel "
+            "inside the image (0 <= x <= {}, y >= 0)", s.x, s.y, image_width - 1);
     if (s.cost >= config.outlier_cost) continue;
     lo = debug.inliers == 0 ? s.cost : std::min(lo, s.cost);
     hi = debug.inliers == 0 ? s.cost : std::max(hi, s.cost);

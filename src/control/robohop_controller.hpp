@@ -22,7 +22,8 @@ std::vector<SegmentCost> segmentsFromGoalMask(const cv::Mat& goal_mask);
 // w_i = 1/n, or 1 with reference_compat, the reference's unnormalised sum),
 // x_off = sum w_i (x_i - centre), yaw = gain * x_off / (W/2) (> 0 = turn right), v = v_m.
 // centre = (W-1)/2, the optical axis of square-pixel intrinsics, or W//2 with
-// reference_compat. Fills `debug`. tango::Error on a non-finite cost or centroid or W < 2.
+// reference_compat. Fills `debug`. tango::Error on a non-finite cost or centroid, a
+// centroid outside the image (x not in [0, W-1] or y < 0) or W < 2.
 Command roboHopCommand(const std::vector<SegmentCost>& segments, int image_width, const RoboHopConfig& config,
                        bool reference_compat, RoboHopDebug& debug);
 

@@ -3,9 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "core/error.hpp"
 
@@ -15,14 +13,6 @@ const FieldList::Entry* FieldList::find(const std::string& key) const {
   for (const auto& e : entries)
     if (e.key == key) return &e;
   return nullptr;
-}
-
-std::string readTextFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  require(in.good(), "cannot read '{}': file missing or unreadable", path);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 namespace {
@@ -68,23 +58,36 @@ void setFromYaml(const FieldPtr& ptr, const YAML::Node& node, const std::string&
       ptr);
 }
 
+// The entry `key` of `fields`; tango::Error naming the known keys if there is none.
+const FieldList::Entry& findEntry(const FieldList& fields, const std::string& key, const std::string& full,
+                                  const std::string& origin) {
+  if (const FieldList::Entry* entry = fields.find(key)) return *entry;
+  std::string known;
+  for (const auto& e : fields.entries) known += (known.empty() ? "" : ", ") + e.key;
+  fail("{}: unknown key '{}' (known keys here: {})", origin, full, known);
+}
+
+void applyNode(const FieldList& fields, const YAML::Node& node, const std::string& prefix,
+               const std::string& origin);
+
+void applyEntry(const FieldList::Entry& entry, const YAML::Node& value, const std::string& full,
+                const std::string& origin) {
+  if (entry.child)
+    applyNode(*entry.child, value, full, origin);
+  else
+    setFromYaml(entry.ptr, value, full, origin);
+}
+
 void applyNode(const FieldList& fields, const YAML::Node& node, const std::string& prefix,
                const std::string& origin) {
   if (!node || node.IsNull()) return;
   require(node.IsMap(), "{}: '{}': expected a mapping of keys", origin, prefix.empty() ? "<root>" : prefix);
   for (const auto& kv : node) {
+    require(kv.first.IsScalar(), "{}: a key under '{}' is a {}: expected a name", origin,
+            prefix.empty() ? "<root>" : prefix, kv.first.IsMap() ? "mapping" : "list");
     const std::string key = kv.first.as<std::string>();
     const std::string full = joinKey(prefix, key);
-    const FieldList::Entry* entry = fields.find(key);
-    if (entry == nullptr) {
-      std::string known;
-      for (const auto& e : fields.entries) known += (known.empty() ? "" : ", ") + e.key;
-      fail("{}: unknown key '{}' (known keys here: {})", origin, full, known);
-    }
-    if (entry->child)
-      applyNode(*entry->child, kv.second, full, origin);
-    else
-      setFromYaml(entry->ptr, kv.second, full, origin);
+    applyEntry(findEntry(fields, key, full, origin), kv.second, full, origin);
   }
 }
 
@@ -126,38 +129,55 @@ void emitYaml(const FieldList& fields, YAML::Emitter& out) {
 
 }  // namespace
 
-void applyYaml(const FieldList& fields, const std::string& yaml_text, const std::string& origin) {
-  YAML::Node root;
+namespace {
+
+// The one YAML document of `text` (a null node for none); a second document ("---") is
+// an error, not silently ignored.
+YAML::Node loadOneDocument(const std::string& text, const std::string& origin, const char* what) {
+  std::vector<YAML::Node> docs;
   try {
-    root = YAML::Load(yaml_text);
+    docs = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
-    fail("{}: not valid YAML: {}", origin, e.what());
+    fail("{}: {} is not valid YAML: {}", origin, what, e.what());
   }
-  applyNode(fields, root, "", origin);
+  require(docs.size() <= 1, "{}: {} holds {} YAML documents: expected one", origin, what, docs.size());
+  return docs.empty() ? YAML::Node() : docs.front();
+}
+
+}  // namespace
+
+void applyYaml(const FieldList& fields, const std::string& yaml_text, const std::string& origin) {
+  applyNode(fields, loadOneDocument(yaml_text, origin, "the text"), "", origin);
 }
 
 void applyOverride(const FieldList& fields, const std::string& assignment) {
+  // Messages quote at most 200 characters of a (possibly huge) argument.
+  const std::string shown = assignment.size() > 200 ? assignment.substr(0, 200) + "..." : assignment;
+  const std::string origin = "override '" + shown + "'";
   const auto eq = assignment.find('=');
-  require(eq != std::string::npos && eq > 0, "override '{}': expected key=value", assignment);
+  require(eq != std::string::npos && eq > 0, "{}: expected key=value", origin);
   const std::string key = assignment.substr(0, eq);
   const std::string value = assignment.substr(eq + 1);
-  // Turn "a.b.c=v" into nested YAML so one code path does the checking.
-  std::string yaml;
-  std::string indent;
-  std::size_t start = 0;
-  while (true) {
+  // The value is parsed on its own, as one YAML node, and set on the one field the key
+  // names: it is never pasted into YAML text, so a newline or "key: value" inside it
+  // cannot set another key.
+  const YAML::Node node = value.empty() ? YAML::Node(std::string()) : loadOneDocument(value, origin, "the value");
+  const FieldList* list = &fields;
+  std::string full;
+  for (std::size_t start = 0;;) {
     const auto dot = key.find('.', start);
     const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    require(!part.empty(), "override '{}': empty key component", assignment);
+    require(!part.empty(), "{}: empty key component", origin);
+    full = joinKey(full, part);
+    const FieldList::Entry& entry = findEntry(*list, part, full, origin);
     if (dot == std::string::npos) {
-      yaml += indent + part + ": " + (value.empty() ? "''" : value) + "\n";
-      break;
+      applyEntry(entry, node, full, origin);
+      return;
     }
-    yaml += indent + part + ":\n";
-    indent += "  ";
+    require(entry.child != nullptr, "{}: '{}' is a value, not a group of keys", origin, full);
+    list = entry.child.get();
     start = dot + 1;
   }
-  applyYaml(fields, yaml, "override '" + assignment + "'");
 }
 
 std::string toYaml(const FieldList& fields) {

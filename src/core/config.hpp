@@ -17,6 +17,8 @@
 #include <variant>
 #include <vector>
 
+#include "core/file_io.hpp"  // readTextFile
+
 namespace tango {
 
 using FieldPtr = std::variant<bool*, int*, double*, std::string*, std::uint64_t*,
@@ -69,9 +71,6 @@ void applyOverride(const FieldList& fields, const std::string& assignment);
 std::string toYaml(const FieldList& fields);
 nlohmann::json toJson(const FieldList& fields);
 void applyJson(const FieldList& fields, const nlohmann::json& json, const std::string& origin);
-
-// Reads a whole text file; tango::Error naming the path if it cannot be read.
-std::string readTextFile(const std::string& path);
 
 // Typed conveniences; each validates the struct afterwards.
 template <class C>

@@ -16,6 +16,8 @@
 #include "core/atomic_file.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/file_lock.hpp"
+#include "core/output_dir.hpp"
 #include "core/progress.hpp"
 #include "eval/episode_runner.hpp"
 #include "eval/recorder.hpp"
@@ -80,7 +82,10 @@ EvalSummary evaluateDataset(const fs::path& dataset_dir, const fs::path& out_dir
   const auto t0 = std::chrono::steady_clock::now();
   const sim::DatasetIndex index = sim::loadDatasetIndex(dataset_dir);
   require(!index.episodes.empty(), "dataset '{}' lists no episodes", dataset_dir.string());
-  fs::create_directories(out_dir);
+  claimOutputDir(out_dir, kEvalKind);
+  // One writer per folder: a second eval on the same --out would write every run twice.
+  const FileLock lock(out_dir / kEvalLockFile, fmt::format("results folder '{}'", out_dir.string()));
+  removeStaleTemporariesBelow(out_dir);  // what earlier evaluations killed mid-write left
   checkOrStoreConfig(out_dir, config);
   ResultsStore store(out_dir / "results.jsonl");
 
@@ -88,8 +93,10 @@ EvalSummary evaluateDataset(const fs::path& dataset_dir, const fs::path& out_dir
   std::map<std::string, std::vector<sim::Episode>> by_scene;
   std::vector<std::string> scene_order;
   EvalSummary summary;
+  std::map<std::string, int> episode_rank;
   for (const auto& name : index.episodes) {
     sim::Episode ep = sim::loadEpisode(dataset_dir / name);
+    episode_rank.emplace(ep.id, static_cast<int>(episode_rank.size()));
     const std::string scene = ep.scene.describe();
     if (!by_scene.count(scene)) scene_order.push_back(scene);
     for (const auto& key : runKeysFor(ep, config)) {
@@ -99,10 +106,8 @@ EvalSummary evaluateDataset(const fs::path& dataset_dir, const fs::path& out_dir
     by_scene[scene].push_back(std::move(ep));
   }
   const int todo = summary.runs_total - summary.runs_skipped;
-  const bool needs_teach = std::any_of(config.goal_sources.begin(), config.goal_sources.end(),
-                                       [](const std::string& s) { return s != "gt-metric"; });
   ProgressBar bar(static_cast<std::size_t>(todo), "eval", show_progress);
-  std::atomic<int> done{0}, successes{0}, recorded{0};
+  std::atomic<int> done{0}, successes{0};
   std::atomic<bool> stop{false};
   std::mutex first_error_mutex;
   std::string first_error;
@@ -118,17 +123,20 @@ EvalSummary evaluateDataset(const fs::path& dataset_dir, const fs::path& out_dir
         if (!store.contains(key)) keys.push_back(key);
       if (keys.empty() || stop) continue;
       if (!world) world = loadWorld(ep, config.render);
-      const std::vector<Observation> teach =
-          needs_teach ? sim::loadTeachImages(dataset_dir / ep.id, ep) : std::vector<Observation>{};
+      // Loaded (and so validated) for every goal source: gt-metric runs do not use the
+      // teach images, but a dataset `tango dataset check` rejects must not evaluate.
+      const std::vector<Observation> teach = sim::loadTeachImages(dataset_dir / ep.id, ep);
       EpisodeRunner runner(*world, ep, teach, config);
       std::optional<RunFigureBase> figure;
-      const bool record = recorded.fetch_add(1) < config.record_episodes;
+      // The first record_episodes episodes of the dataset (not the first ones this process
+      // reaches), so a resumed evaluation records the same episodes.
+      const bool record = episode_rank.at(ep.id) < config.record_episodes;
       for (const auto& key : keys) {
         if (stop) return;
         RunTrace trace;
         std::unique_ptr<EpisodeRecorder> recorder;
         if (record) {
-          recorder = std::make_unique<EpisodeRecorder>(out_dir / "recordings" / ep.id / runName(key));
+          recorder = std::make_unique<EpisodeRecorder>(pathInside(out_dir / "recordings", fs::path(ep.id) / runName(key)));
           trace.recorder = recorder.get();
         }
         const EpisodeResult r = runner.run(key, &trace);
@@ -139,7 +147,8 @@ EvalSummary evaluateDataset(const fs::path& dataset_dir, const fs::path& out_dir
         if (recorder) recorder->finish();
         if (config.pictures) {
           if (!figure) figure = makeRunFigureBase(*world, ep);
-          writeImageAtomic(out_dir / "pictures" / ep.id / (runName(key) + ".png"), drawRunFigure(*figure, trace, r));
+          writeImageAtomic(pathInside(out_dir / "pictures", fs::path(ep.id) / (runName(key) + ".png")),
+                           drawRunFigure(*figure, trace, r));
         }
         store.append(r);
         successes += r.success() ? 1 : 0;

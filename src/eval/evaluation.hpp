@@ -13,6 +13,9 @@
 
 namespace tango::eval {
 
+inline constexpr const char* kEvalKind = "tango-eval";        // marker of a results folder
+inline constexpr const char* kEvalLockFile = ".tango-lock";   // held while an evaluation runs
+
 struct EvalSummary {
   int runs_total = 0;    // runs the config asks for
   int runs_skipped = 0;  // already in results.jsonl (resumed)
@@ -26,6 +29,11 @@ std::vector<RunKey> runKeysFor(const sim::Episode& episode, const EvalConfig& co
 
 // Runs what is missing from out_dir/results.jsonl and writes the report. The config is
 // stored as out_dir/config.yaml; resuming with a different config is a tango::Error.
+// out_dir must be new, empty or a results folder (its marker); it is locked while this
+// runs (a second evaluation on it is a tango::Error) and temporaries that killed
+// evaluations left in it are removed first. Every episode's teach images are loaded and
+// checked, whatever the goal source. The first config.record_episodes episodes of the
+// dataset are recorded (the same ones when resumed).
 // `stop_after` (tests) stops after that many new runs, as an interruption would.
 EvalSummary evaluateDataset(const std::filesystem::path& dataset_dir, const std::filesystem::path& out_dir,
                             const EvalConfig& config, bool progress = true, int stop_after = -1);

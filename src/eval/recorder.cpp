@@ -82,7 +82,7 @@ struct EpisodeRecorder::Video {
 };
 
 EpisodeRecorder::EpisodeRecorder(std::filesystem::path dir, double fps)
-    : out_(std::move(dir)), fps_(fps), video_(std::make_unique<Video>()) {
+    : out_(std::move(dir), kRecordingKind), fps_(fps), video_(std::make_unique<Video>()) {
   require(fps > 0 && fps <= 120, "recorder fps = {}: expected in (0, 120]", fps);
 }
 

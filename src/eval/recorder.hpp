@@ -27,6 +27,8 @@ cv::Mat composeStepPanel(const StepPanelInputs& inputs);
 // Colour-maps a goal mask: low cost bright, >= 99 grey. BGR.
 cv::Mat colorizeGoalMask(const cv::Mat& goal_mask);
 
+inline constexpr const char* kRecordingKind = "tango-recording";  // marker of a recording folder
+
 class EpisodeRecorder {
  public:
   // Frames go to <dir>/frames/NNNN.png and <dir>/episode.mp4 at `fps`.

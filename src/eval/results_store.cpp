@@ -14,9 +14,12 @@ namespace tango::eval {
 namespace {
 
 // Parses every complete line; returns the byte length of the valid prefix (a torn last
-// line without its newline is excluded).
+// line without its newline is excluded). Resuming and reporting both read through here,
+// so they agree: a run that appears twice is an error naming both lines (two writers
+// without the folder lock, or files concatenated by hand), never counted twice.
 std::vector<EpisodeResult> parseLines(const std::string& text, const std::string& origin, std::size_t& valid_bytes) {
   std::vector<EpisodeResult> out;
+  std::unordered_map<std::string, std::size_t> line_of_key;
   std::size_t pos = 0, line_no = 0;
   valid_bytes = 0;
   while (pos < text.size()) {
@@ -32,6 +35,9 @@ std::vector<EpisodeResult> parseLines(const std::string& text, const std::string
       } catch (const Error& e) {
         fail("{}:{}: {}", origin, line_no, e.what());
       }
+      const auto [it, inserted] = line_of_key.emplace(out.back().key.str(), line_no);
+      require(inserted, "{}:{}: run '{}' is already on line {}: keep one of the two lines", origin, line_no,
+              out.back().key.str(), it->second);
     }
     pos = nl + 1;
     valid_bytes = pos;
@@ -54,10 +60,7 @@ ResultsStore::ResultsStore(std::filesystem::path path) : path_(std::move(path)) 
     results_ = parseLines(text, path_.string(), valid);
     if (valid < text.size()) std::filesystem::resize_file(path_, valid);  // drop the torn line
   }
-  for (std::size_t i = 0; i < results_.size(); ++i) {
-    const auto [it, inserted] = index_.emplace(results_[i].key.str(), i);
-    require(inserted, "{}: run '{}' appears twice", path_.string(), results_[i].key.str());
-  }
+  for (std::size_t i = 0; i < results_.size(); ++i) index_.emplace(results_[i].key.str(), i);
   fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   require(fd_ >= 0, "cannot open '{}' for appending: {}", path_.string(), std::strerror(errno));
 }

@@ -10,6 +10,9 @@
 #include "core/atomic_file.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/file_io.hpp"
+#include "core/json_reader.hpp"
+#include "core/output_dir.hpp"
 #include "sim/json_fields.hpp"
 
 namespace fs = std::filesystem;
@@ -62,7 +65,9 @@ std::size_t countPngs(const fs::path& dir) {
   if (!fs::is_directory(dir)) return 0;
   std::size_t n = 0;
   for (const auto& e : fs::directory_iterator(dir))
-    if (e.is_regular_file() && e.path().extension() == ".png") ++n;
+    // Not is_regular_file(): a link loop or a device named 00003.png is counted, and then
+    // reported by the reader that refuses it.
+    if (std::error_code ec; !e.is_directory(ec) && e.path().extension() == ".png") ++n;
   return n;
 }
 
@@ -146,7 +151,7 @@ Episode episodeFromJson(const json& j, const std::string& origin) {
   e.goal_object_center = r.vec3(goal, "object_center", "goal.object_center");
 
   const json& teach = r.object(j, "teach", "teach");
-  r.config(teach, "camera", "teach.camera", e.teach_camera);
+  r.config(teach, "camera", "teach.camera", e.teach_camera, /*complete=*/true);
   const json& poses = r.array(teach, "poses", "teach.poses");
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const std::string key = fmt::format("teach.poses[{}]", i);
@@ -156,7 +161,7 @@ Episode episodeFromJson(const json& j, const std::string& origin) {
   const json& dists = r.array(teach, "geodesic_to_goal_m", "teach.geodesic_to_goal_m");
   for (std::size_t i = 0; i < dists.size(); ++i)
     e.teach_geodesic_m.push_back(r.numberValue(dists[i], fmt::format("teach.geodesic_to_goal_m[{}]", i)));
-  r.config(j, "robot_camera", "robot_camera", e.robot_camera);
+  r.config(j, "robot_camera", "robot_camera", e.robot_camera, /*complete=*/true);
 
   const json& starts = r.object(j, "starts", "starts");
   e.start_easy = startFromJson(r, r.object(starts, "easy", "starts.easy"), "starts.easy");
@@ -191,7 +196,7 @@ void saveEpisode(const fs::path& dir, const Episode& episode, const std::vector<
   require(static_cast<int>(frames.size()) == n, "episode '{}': {} teach images for {} teach poses", episode.id,
           frames.size(), n);
   for (int i = 0; i < n; ++i) checkFrame(frames[i], i, episode);
-  AtomicDir out(dir);
+  AtomicDir out(dir, kEpisodeKind);
   for (const char* kind : kImageDirs) fs::create_directories(out.path() / kind);
   tbb::parallel_for(0, n, [&](int i) {
     cv::Mat bgr;
@@ -208,14 +213,9 @@ void saveEpisode(const fs::path& dir, const Episode& episode, const std::vector<
 
 Episode loadEpisode(const fs::path& dir) {
   const fs::path file = dir / "episode.json";
-  require(fs::is_regular_file(file), "episode folder '{}': missing episode.json", dir.string());
-  json j;
-  try {
-    j = json::parse(readTextFile(file.string()));
-  } catch (const json::exception& err) {
-    fail("'{}': not valid JSON ({}): expected a tango-episode document", file.string(), err.what());
-  }
-  return episodeFromJson(j, file.string());
+  std::error_code ec;
+  require(fs::exists(file, ec) || ec, "episode folder '{}': missing episode.json", dir.string());
+  return episodeFromJson(parseJsonText(readTextFile(file.string()), file.string()), file.string());
 }
 
 std::vector<Observation> loadTeachImages(const fs::path& dir, const Episode& episode) {
@@ -264,13 +264,9 @@ void saveDatasetIndex(const fs::path& dataset_dir, const DatasetIndex& index) {
 
 DatasetIndex loadDatasetIndex(const fs::path& dataset_dir) {
   const fs::path file = dataset_dir / "dataset.json";
-  require(fs::is_regular_file(file), "dataset folder '{}': missing dataset.json", dataset_dir.string());
-  json j;
-  try {
-    j = json::parse(readTextFile(file.string()));
-  } catch (const json::exception& err) {
-    fail("'{}': not valid JSON ({}): expected a tango-dataset document", file.string(), err.what());
-  }
+  std::error_code ec;
+  require(fs::exists(file, ec) || ec, "dataset folder '{}': missing dataset.json", dataset_dir.string());
+  const json j = parseJsonText(readTextFile(file.string()), file.string());
   const JsonReader r{file.string()};
   r.checkFormat(j, "tango-dataset", kDatasetFormatVersion);
   DatasetIndex index;
@@ -285,8 +281,7 @@ DatasetIndex loadDatasetIndex(const fs::path& dataset_dir) {
   const json& eps = r.array(j, "episodes", "episodes");
   for (std::size_t i = 0; i < eps.size(); ++i) {
     const std::string name = r.stringValue(eps[i], fmt::format("episodes[{}]", i));
-    require(!name.empty() && name.find('/') == std::string::npos && name != "." && name != "..",
-            "{}: episodes[{}] = '{}': expected a folder name", file.string(), i, name);
+    requirePlainName(name, fmt::format("{}: episodes[{}]", file.string(), i));
     require(fs::is_directory(dataset_dir / name), "{}: episode folder '{}' is missing", file.string(), name);
     index.episodes.push_back(name);
   }

@@ -28,12 +28,15 @@ namespace tango::sim {
 
 inline constexpr int kEpisodeFormatVersion = 2;  // 2: scene.fingerprint
 inline constexpr int kDatasetFormatVersion = 1;
+// Marker kinds of the folders (core/output_dir.hpp): an episode folder, a dataset folder.
+inline constexpr const char* kEpisodeKind = "tango-episode";
+inline constexpr const char* kDatasetKind = "tango-dataset";
 
 // Depth as stored: metres rounded to whole millimetres (0 stays 0, beyond 65.535 m clamps).
 // The generator stores depth already quantised, so a saved episode loads back bit-exactly.
 cv::Mat quantizeDepth(const cv::Mat& depth_m);
 
-// Writes DIR atomically (replacing an existing DIR). `frames` holds one observation per
+// Writes DIR atomically (replacing an existing episode folder; anything else there is an error). `frames` holds one observation per
 // teach pose (rgb CV_8UC3 RGB, depth CV_32FC1 m, instances CV_32SC1 ids < 65536) of the
 // teach camera's size. tango::Error on inconsistent input.
 void saveEpisode(const std::filesystem::path& dir, const Episode& episode, const std::vector<Observation>& frames);

@@ -8,6 +8,8 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/json_reader.hpp"
+#include "core/output_dir.hpp"
 #include "sim/episode_generator.hpp"
 #include "sim/json_fields.hpp"
 
@@ -55,18 +57,26 @@ std::vector<std::string> makeHouseEpisodes(const fs::path& dir, std::uint64_t ho
   return names;
 }
 
-void checkDatasetOutput(const fs::path& out) {
-  if (!fs::exists(out)) return;
-  require(fs::is_directory(out), "dataset output '{}' is a file: expected a new or empty folder", out.string());
-  require(fs::is_empty(out) || fs::is_regular_file(out / "dataset.json"),
-          "dataset output '{}' is a non-empty folder without dataset.json: expected a new, empty or dataset folder",
-          out.string());
+void checkDatasetOutput(const fs::path& out) { requireReplaceable(out, kDatasetKind); }
+
+void requireDatasetMadeWith(const fs::path& dir, const DatasetConfig& config) {
+  const DatasetIndex index = loadDatasetIndex(dir);
+  const nlohmann::json wanted = configToJson(config);
+  if (parseJsonText(index.config_json, "dataset.json config") == wanted) return;
+  fail("dataset '{}' was made with other settings (houses {}, episodes per house {}, seed {}{}): expected houses {}, "
+       "episodes per house {}, seed {}; use another output folder or remove it",
+       dir.string(), index.houses, index.episodes_per_house, index.seed,
+       index.houses == config.houses && index.episodes_per_house == config.episodes_per_house &&
+               index.seed == config.seed
+           ? ", other generator settings"
+           : "",
+       config.houses, config.episodes_per_house, config.seed);
 }
 
 DatasetIndex makeDataset(const fs::path& out, const DatasetConfig& config, const DatasetProgress& progress) {
   config.validate();
   checkDatasetOutput(out);
-  AtomicDir tmp(out);
+  AtomicDir tmp(out, kDatasetKind);
   DatasetIndex index;
   index.seed = config.seed;
   index.houses = config.houses;

@@ -47,13 +47,19 @@ struct DatasetConfig {
 using DatasetProgress = std::function<void()>;
 
 // Writes the dataset to `out` atomically (built under a temporary name, then moved into place).
-// `out` must not exist, be empty, or hold an earlier dataset (it is replaced). tango::Error if
-// the config is invalid or too many candidate houses are unusable.
+// `out` must not exist, be empty, or be an earlier dataset (it is replaced; its marker file
+// says so, core/output_dir.hpp). tango::Error if the config is invalid or too many candidate
+// houses are unusable.
 DatasetIndex makeDataset(const std::filesystem::path& out, const DatasetConfig& config,
                          const DatasetProgress& progress = {});
 
-// tango::Error unless `out` can take a dataset: absent, an empty folder, or a folder with dataset.json.
+// tango::Error unless `out` can take a dataset: absent, an empty folder, or a dataset folder.
 void checkDatasetOutput(const std::filesystem::path& out);
+
+// tango::Error unless the dataset in `dir` was made with exactly `config` (houses, episodes
+// per house, seed and every generator setting), naming what differs: reusing a dataset
+// made with other settings would evaluate other episodes than asked for.
+void requireDatasetMadeWith(const std::filesystem::path& dir, const DatasetConfig& config);
 
 // All episodes of one house candidate, saved under `dir` (one folder each); returns their
 // folder names. tango::Error if the house is unusable (nothing is left under `dir` then).

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "core/output_dir.hpp"
 
 namespace tango::sim {
 namespace {
@@ -88,7 +89,7 @@ const StartState& Episode::start(Difficulty difficulty) const {
 }
 
 void Episode::validate() const {
-  require(!id.empty(), "episode id is empty");
+  requirePlainName(id, "episode id");  // it names the episode's folder and its eval outputs
   const int n = static_cast<int>(teach_poses.size());
   require(n >= 1, "episode '{}': no teach poses", id);
   for (int i = 0; i < n; ++i)

@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
+#include <sstream>
 #include <unordered_map>
 
 #include "core/error.hpp"
+#include "core/file_io.hpp"
 #include "sim/mesh_loader.hpp"
 
 namespace tango::sim {
@@ -59,9 +60,7 @@ std::array<std::uint8_t, 3> texel(const cv::Mat& rgb, const Vec2f& uv) {
 
 std::vector<Hm3dSemanticObject> readHm3dSemanticTable(const fs::path& semantic_txt) {
   const std::string file = semantic_txt.string();
-  std::ifstream in(semantic_txt, std::ios::binary);
-  require(fs::is_regular_file(semantic_txt) && in.good(), "HM3D semantic table '{}' does not exist or is unreadable",
-          file);
+  std::istringstream in(readTextFile(file));  // bounded; a folder or device is an error
   std::string line;
   std::getline(in, line);
   if (!line.empty() && line.back() == '\r') line.pop_back();

@@ -9,8 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/file_io.hpp"
+#include "core/json_reader.hpp"
 #include "sim/mesh_loader.hpp"
 
 namespace tango::sim {
@@ -38,13 +39,7 @@ std::optional<CategoryMap> readCategoryFile(const fs::path& mesh_file, const Mes
     path = mesh_file.string() + ".categories.json";
     if (!fs::exists(path)) return std::nullopt;
   }
-  const std::string text = readTextFile(path.string());
-  nlohmann::json json;
-  try {
-    json = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    fail("category file '{}' is not valid JSON: {}", path.string(), e.what());
-  }
+  const nlohmann::json json = parseJsonText(readTextFile(path.string()), "category file '" + path.string() + "'");
   require(json.is_object(), "category file '{}': expected a JSON object {{\"<node name>\": \"<category>\"}}",
           path.string());
   CategoryMap map;
@@ -67,7 +62,14 @@ bool isGeneratedName(const std::string& name, const fs::path& file) {
 void MeshImportOptions::validate() const {
   require(std::isfinite(unit_scale) && unit_scale > 0.0, "mesh_import.unit_scale = {}: expected > 0", unit_scale);
   require(up_axis == "y" || up_axis == "z", "mesh_import.up_axis = '{}': expected y or z", up_axis);
-  require(std::isfinite(timeout_s) && timeout_s > 0.0, "mesh_import.timeout_s = {}: expected > 0", timeout_s);
+  require(std::isfinite(timeout_s) && timeout_s >= 0.0, "mesh_import.timeout_s = {}: expected >= 0 (0 = from the file "
+          "size)", timeout_s);
+  require(max_memory_mb >= 64 && max_memory_mb <= (1 << 24), "mesh_import.max_memory_mb = {}: expected 64..16777216",
+          max_memory_mb);
+}
+
+double MeshImportOptions::parserTimeout(std::uintmax_t file_bytes) const {
+  return timeout_s > 0 ? timeout_s : 5.0 + static_cast<double>(file_bytes) / (1 << 20);
 }
 
 const std::vector<std::string>& supportedMeshExtensions() {

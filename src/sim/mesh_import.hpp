@@ -24,8 +24,10 @@
 // Errors (tango::Error naming the file): missing file, unsupported extension,
 // unreadable/corrupt/truncated file, no triangles, polygon faces with triangulate
 // off, bad side file (not JSON, not an object of strings). assimp parses in a forked
-// child process, because on some corrupt files it loops forever or aborts: a parser
-// crash or a run past options.timeout_s is also a tango::Error.
+// child process, because on some corrupt files it loops forever, aborts or grows without
+// end: a parser crash, a run past parserTimeout() or past max_memory_mb is also a
+// tango::Error.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -41,8 +43,13 @@ struct MeshImportOptions {
   bool triangulate = true;              // split polygons into triangles (else polygons are an error)
   bool join_identical_vertices = true;  // merge vertices equal in position, colour and uv
   std::string category_file;            // JSON name → category; "" = <file>.categories.json if present
-  double timeout_s = 600.0;             // the parser (a child process) is stopped after this long
+  double timeout_s = 0.0;               // the parser (a child process) is stopped after this long,
+                                        // seconds; 0 = from the file size (parserTimeout)
+  int max_memory_mb = 4096;             // memory the parser may add to what it inherits, MiB
   void validate() const;                // throws tango::Error naming the bad field
+  // Seconds the parser may run on a file of `file_bytes`: timeout_s, or when it is 0,
+  // 5 s + 1 s per MiB (a few seconds for a small file, minutes for a 100 MB scene).
+  double parserTimeout(std::uintmax_t file_bytes) const;
   template <class V>
   void visit(V&& v) {
     v("unit_scale", unit_scale, "metres per file unit");
@@ -50,7 +57,8 @@ struct MeshImportOptions {
     v("triangulate", triangulate, "split polygons into triangles");
     v("join_identical_vertices", join_identical_vertices, "merge identical vertices");
     v("category_file", category_file, "JSON side file name -> category; empty = <file>.categories.json if present");
-    v("timeout_s", timeout_s, "seconds before the mesh parser is stopped (corrupt files can make it loop)");
+    v("timeout_s", timeout_s, "seconds before the mesh parser is stopped (corrupt files can make it loop); 0 = 5 s + 1 s per MiB");
+    v("max_memory_mb", max_memory_mb, "memory the mesh parser may use, MiB (corrupt files can make it grow)");
   }
 };
 

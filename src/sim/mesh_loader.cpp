@@ -11,11 +11,10 @@
 #include <cstring>
 #include <type_traits>
 #include <map>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/image_io.hpp"
 #include "sim/isolated_call.hpp"
 
 namespace tango::sim::detail {
@@ -73,7 +72,7 @@ struct Writer {
   template <class T>  // T: plain values (std::array, fixed-size Eigen vectors)
   void vec(const std::vector<T>& v) {
     pod(static_cast<std::uint64_t>(v.size()));
-    out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+    if (!v.empty()) out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
   }
 };
 
@@ -81,7 +80,7 @@ struct Reader {
   const std::string& in;
   std::size_t at = 0;
   const char* take(std::size_t n) {
-    require(n <= in.size() - at, "mesh parser reply truncated");
+    invariant(n <= in.size() - at, "mesh parser reply truncated");
     at += n;
     return in.data() + at - n;
   }
@@ -98,9 +97,9 @@ struct Reader {
   template <class T>
   std::vector<T> vec() {
     const auto n = pod<std::uint64_t>();
-    require(n <= (in.size() - at) / sizeof(T), "mesh parser reply truncated");
+    invariant(n <= (in.size() - at) / sizeof(T), "mesh parser reply truncated");
     std::vector<T> v(n);
-    std::memcpy(static_cast<void*>(v.data()), take(n * sizeof(T)), n * sizeof(T));
+    if (n > 0) std::memcpy(static_cast<void*>(v.data()), take(n * sizeof(T)), n * sizeof(T));  // data() may be null
     return v;
   }
 };
@@ -156,14 +155,11 @@ RawMesh deserialize(const std::string& bytes) {
 
 cv::Mat decodeTexture(const TexturePayload& t) {
   switch (t.kind) {
-    case TexturePayload::kEncoded: {
-      const cv::Mat bytes(1, static_cast<int>(t.bytes.size()), CV_8UC1, const_cast<char*>(t.bytes.data()));
-      const cv::Mat img = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
-      require(!img.empty(), "embedded image cannot be decoded");
-      return toRgb8(img);
-    }
+    case TexturePayload::kEncoded: return toRgb8(decodeImage(t.bytes, "(embedded)"));
     case TexturePayload::kBgra:
-      require(t.bytes.size() == std::size_t(t.width) * t.height * 4, "embedded raw image has a bad size");
+      require(t.width > 0 && t.height > 0 && static_cast<long long>(t.width) * t.height <= kMaxImagePixels &&
+                  t.bytes.size() == std::size_t(t.width) * t.height * 4,
+              "embedded raw image of {} x {} pixels has a bad size", t.width, t.height);
       return toRgb8(cv::Mat(t.height, t.width, CV_8UC4, const_cast<char*>(t.bytes.data())));
     case TexturePayload::kFile: return toRgb8(readImage(t.bytes));
   }
@@ -323,8 +319,11 @@ LoadedMesh loadMeshFile(const fs::path& file, const MeshImportOptions& options) 
          fmt::join(exts, ", "));
 
   // assimp runs in a child process: on some corrupt files it loops forever or aborts.
-  RawMesh raw = deserialize(runIsolated([&] { return serialize(parseWithAssimp(file, options)); },
-                                        options.timeout_s, fmt::format("mesh file '{}'", file.string())));
+  IsolationLimits limits;
+  limits.timeout_s = options.parserTimeout(fs::file_size(file));
+  limits.memory_bytes = static_cast<std::size_t>(options.max_memory_mb) << 20;
+  RawMesh raw = deserialize(runIsolated([&] { return serialize(parseWithAssimp(file, options)); }, limits,
+                                        fmt::format("mesh file '{}'", file.string())));
   // Decode each texture once; one that cannot be read leaves its parts with their
   // material colour (a mesh whose texture files were not shipped still imports).
   std::vector<int> index_of_payload;
@@ -340,7 +339,7 @@ LoadedMesh loadMeshFile(const fs::path& file, const MeshImportOptions& options) 
   }
   for (auto& part : raw.mesh.parts) {
     if (part.texture >= 0) {
-      require(part.texture < static_cast<int>(index_of_payload.size()), "mesh parser reply inconsistent");
+      invariant(part.texture < static_cast<int>(index_of_payload.size()), "mesh parser reply inconsistent");
       part.texture = index_of_payload[part.texture];
     }
     if (part.texture < 0) part.uvs.clear();

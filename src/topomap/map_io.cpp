@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -10,7 +11,10 @@
 #include "core/atomic_file.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/file_io.hpp"
 #include "core/hash.hpp"
+#include "core/image_io.hpp"
+#include "core/json_reader.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -87,7 +91,7 @@ json segmentsJson(const perception::Segments& segs) {
 
 void saveMap(const TopoMap& map, const fs::path& dir) {
   map.validate();
-  AtomicDir out(dir);
+  AtomicDir out(dir, kMapMagic);
   json files = json::object();
   auto put = [&](const std::string& rel, const std::string& bytes) {
     writeFileAtomic(out.path() / rel, bytes);
@@ -129,16 +133,18 @@ void saveMap(const TopoMap& map, const fs::path& dir) {
 namespace {
 
 // Reads one listed file and checks its size and checksum against map.json.
-std::string readListed(const fs::path& dir, const json& files, const std::string& rel) {
+std::string readListed(const JsonReader& r, const fs::path& dir, const json& files, const std::string& rel) {
   require(files.contains(rel), "map.json lists no '{}'", rel);
+  const json& entry = r.object(files, rel.c_str(), "files." + rel);
+  const std::uint64_t expected = r.uint64(entry, "bytes", "files." + rel + ".bytes");
+  const std::string hash = r.string(entry, "fnv1a64", "files." + rel + ".fnv1a64");
   const fs::path p = dir / rel;
-  require(fs::is_regular_file(p), "'{}' is missing", rel);
-  const std::string bytes = readTextFile(p.string());
-  const auto expected = files.at(rel).at("bytes").get<std::uint64_t>();
+  std::error_code ec;
+  require(fs::exists(p, ec) || ec, "'{}' is missing", rel);
+  const std::string bytes = readFile(p, kMaxDataFileBytes);  // symlink loops, folders, devices: errors
   require(bytes.size() == expected, "'{}' is {} bytes, map.json says {} (truncated or modified)", rel, bytes.size(),
           expected);
-  const std::string hash = fmt::format("{:016x}", fnv1a64(bytes));
-  require(hash == files.at(rel).at("fnv1a64").get<std::string>(), "'{}' checksum mismatch (corrupt)", rel);
+  require(fmt::format("{:016x}", fnv1a64(bytes)) == hash, "'{}' checksum mismatch (corrupt)", rel);
   return bytes;
 }
 
@@ -150,36 +156,47 @@ json parseJson(const std::string& bytes, const std::string& what) {
   }
 }
 
-double finite(const json& j, const char* what) {
-  const double v = j.get<double>();
-  require(std::isfinite(v), "{} = {}: expected a finite number", what, v);
-  return v;
+float finiteFloat(const JsonReader& r, const json& v, const std::string& path) {
+  const double d = r.numberValue(v, path);
+  require(std::abs(d) <= std::numeric_limits<float>::max(), "{}: '{}' = {}: expected a float", r.origin, path, d);
+  return static_cast<float>(d);
 }
 
-perception::Segments segmentsFromJson(const json& j, int index, const CameraConfig& camera) {
+// Every number is range-checked before use, so a damaged box cannot overflow the bounds
+// check or ask for a huge mask, and the run lengths are checked before decoding.
+perception::Segments segmentsFromJson(const json& j, const std::string& rel, const CameraConfig& camera) {
+  const JsonReader r{rel};
+  require(j.is_object(), "{}: expected a JSON object", rel);
   perception::Segments segs;
-  segs.width = j.at("width").get<int>();
-  segs.height = j.at("height").get<int>();
-  // Checked before any mask is decoded, so a damaged size cannot ask for a huge buffer.
-  require(segs.width == camera.width && segs.height == camera.height, "image {}: segments are {}x{}, camera {}x{}",
-          index, segs.width, segs.height, camera.width, camera.height);
-  for (const auto& s : j.at("segments")) {
+  segs.width = r.integer(j, "width", "width");
+  segs.height = r.integer(j, "height", "height");
+  require(segs.width == camera.width && segs.height == camera.height, "{}: segments are {}x{}, camera {}x{}", rel,
+          segs.width, segs.height, camera.width, camera.height);
+  const json& items = r.array(j, "segments", "segments");
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const json& s = items[i];
+    const std::string key = fmt::format("segments[{}]", i);
+    require(s.is_object(), "{}: '{}': expected an object", rel, key);
     perception::Segment seg;
-    const auto& b = s.at("bbox");
-    require(b.size() == 4, "image {}: bbox has {} values: expected 4", index, b.size());
-    seg.bbox = cv::Rect(b[0].get<int>(), b[1].get<int>(), b[2].get<int>(), b[3].get<int>());
-    require(seg.bbox.x >= 0 && seg.bbox.y >= 0 && seg.bbox.width > 0 && seg.bbox.height > 0 &&
-                seg.bbox.x + seg.bbox.width <= segs.width && seg.bbox.y + seg.bbox.height <= segs.height,
-            "image {}: segment box outside the {}x{} image", index, segs.width, segs.height);
-    seg.area = s.at("area").get<int>();
-    const auto& c = s.at("centroid");
-    require(c.size() == 2, "image {}: centroid has {} values: expected 2", index, c.size());
-    seg.centroid = Vec2f(static_cast<float>(finite(c[0], "centroid.x")), static_cast<float>(finite(c[1], "centroid.y")));
-    seg.instance_id = s.at("instance_id").get<std::uint32_t>();
-    seg.mask = decodeRle(s.at("rle").get<std::vector<std::uint32_t>>(), seg.bbox.height, seg.bbox.width);
+    const json& b = r.arrayOf(r.at(s, "bbox", key + ".bbox"), 4, key + ".bbox");
+    const int x = static_cast<int>(r.integerValue(b[0], key + ".bbox[0]", 0, segs.width - 1));
+    const int y = static_cast<int>(r.integerValue(b[1], key + ".bbox[1]", 0, segs.height - 1));
+    const int w = static_cast<int>(r.integerValue(b[2], key + ".bbox[2]", 1, segs.width - x));
+    const int h = static_cast<int>(r.integerValue(b[3], key + ".bbox[3]", 1, segs.height - y));
+    seg.bbox = cv::Rect(x, y, w, h);
+    seg.area = r.integerIn(s, "area", key + ".area", 0, w * h);
+    const json& c = r.arrayOf(r.at(s, "centroid", key + ".centroid"), 2, key + ".centroid");
+    seg.centroid = Vec2f(finiteFloat(r, c[0], key + ".centroid[0]"), finiteFloat(r, c[1], key + ".centroid[1]"));
+    seg.instance_id = r.uint32(s, "instance_id", key + ".instance_id");
+    const json& rle = r.array(s, "rle", key + ".rle");
+    std::vector<std::uint32_t> counts;
+    counts.reserve(rle.size());
+    for (std::size_t k = 0; k < rle.size(); ++k) counts.push_back(r.uint32Value(rle[k], fmt::format("{}.rle[{}]", key, k)));
+    seg.mask = decodeRle(counts, h, w);
     if (s.contains("descriptor")) {
-      seg.descriptor = s.at("descriptor").get<std::vector<float>>();
-      for (float v : seg.descriptor) require(std::isfinite(v), "image {}: descriptor value not finite", index);
+      const json& d = r.array(s, "descriptor", key + ".descriptor");
+      for (std::size_t k = 0; k < d.size(); ++k)
+        seg.descriptor.push_back(finiteFloat(r, d[k], fmt::format("{}.descriptor[{}]", key, k)));
     }
     segs.items.push_back(std::move(seg));
   }
@@ -188,68 +205,78 @@ perception::Segments segmentsFromJson(const json& j, int index, const CameraConf
 }
 
 ObjectGraph graphFromJson(const json& j, int image_count) {
+  const JsonReader r{"graph.json"};
+  require(j.is_object(), "graph.json: expected a JSON object");
   std::vector<MapNode> nodes;
-  for (const auto& n : j.at("nodes")) {
-    require(n.is_array() && n.size() == 10, "graph.json: a node has {} fields: expected 10", n.size());
+  const json& node_list = r.array(j, "nodes", "nodes");
+  for (std::size_t i = 0; i < node_list.size(); ++i) {
+    const std::string key = fmt::format("nodes[{}]", i);
+    const json& n = node_list[i];
+    require(n.is_array() && n.size() == 10, "graph.json: a node has {} fields: expected 10", n.is_array() ? n.size() : 0);
     MapNode nd;
-    nd.image = n[0].get<int>();
-    nd.segment = n[1].get<int>();
-    nd.area = n[2].get<int>();
-    nd.centroid = Vec2f(static_cast<float>(finite(n[3], "node centroid.x")), static_cast<float>(finite(n[4], "node centroid.y")));
-    nd.bbox = cv::Rect(n[5].get<int>(), n[6].get<int>(), n[7].get<int>(), n[8].get<int>());
-    nd.instance_id = n[9].get<std::uint32_t>();
+    nd.image = static_cast<int>(r.integerValue(n[0], key + "[0] (image)", 0, image_count - 1));
+    nd.segment = static_cast<int>(r.integerValue(n[1], key + "[1] (segment)", 0));
+    nd.area = static_cast<int>(r.integerValue(n[2], key + "[2] (area)", 0));
+    nd.centroid = Vec2f(finiteFloat(r, n[3], key + "[3] (centroid x)"), finiteFloat(r, n[4], key + "[4] (centroid y)"));
+    int box[4];
+    for (int k = 0; k < 4; ++k) box[k] = static_cast<int>(r.integerValue(n[5 + k], fmt::format("{}[{}] (bbox)", key, 5 + k)));
+    nd.bbox = cv::Rect(box[0], box[1], box[2], box[3]);
+    nd.instance_id = r.uint32Value(n[9], key + "[9] (instance id)");
     nodes.push_back(nd);
   }
   std::vector<MapEdge> edges;
-  for (const auto& e : j.at("edges")) {
-    require(e.is_array() && e.size() == 3, "graph.json: an edge has {} fields: expected 3", e.size());
-    const int kind = e[2].get<int>();
-    require(kind == 0 || kind == 1, "graph.json: edge kind {}: expected 0 (intra) or 1 (inter)", kind);
-    edges.push_back({e[0].get<int>(), e[1].get<int>(), static_cast<EdgeKind>(kind)});
+  const json& edge_list = r.array(j, "edges", "edges");
+  const auto last_node = static_cast<std::int64_t>(nodes.size()) - 1;
+  for (std::size_t i = 0; i < edge_list.size(); ++i) {
+    const std::string key = fmt::format("edges[{}]", i);
+    const json& e = edge_list[i];
+    require(e.is_array() && e.size() == 3, "graph.json: an edge has {} fields: expected 3", e.is_array() ? e.size() : 0);
+    const int a = static_cast<int>(r.integerValue(e[0], key + "[0]", 0, last_node));
+    const int b = static_cast<int>(r.integerValue(e[1], key + "[1]", 0, last_node));
+    const int kind = static_cast<int>(r.integerValue(e[2], key + "[2] (kind: 0 intra, 1 inter)", 0, 1));
+    edges.push_back({a, b, static_cast<EdgeKind>(kind)});
   }
   return ObjectGraph(image_count, std::move(nodes), std::move(edges));
 }
 
 TopoMap loadMapUnchecked(const fs::path& dir) {
-  require(fs::is_directory(dir), "not a map folder");
-  require(fs::is_regular_file(dir / "map.json"), "map.json is missing");
+  std::error_code ec;
+  require(fs::is_directory(dir, ec), "not a map folder");
+  require(fs::exists(dir / "map.json", ec) || ec, "map.json is missing");
   const json meta = parseJson(readTextFile((dir / "map.json").string()), "map.json");
-  require(meta.is_object() && meta.value("magic", std::string()) == kMapMagic,
+  require(meta.is_object() && meta.contains("magic") && meta.at("magic") == kMapMagic,
           "map.json has no magic '{}': not a tango map", kMapMagic);
-  const int version = meta.at("version").get<int>();
+  const JsonReader r{"map.json"};
+  const int version = r.integer(meta, "version", "version");
   require(version == kMapVersion, "map version {}: this tango reads version {}", version, kMapVersion);
   TopoMap map;
-  applyJson(fieldsOf(map.meta.camera), meta.at("camera"), "map.json camera");
-  map.meta.camera.validate();
-  applyJson(fieldsOf(map.meta.perception), meta.at("perception"), "map.json perception");
-  map.meta.perception.validate();
-  map.meta.window = meta.at("window").get<int>();
-  map.meta.source = meta.at("source").get<std::string>();
-  if (!meta.at("goal_instance_id").is_null()) map.meta.goal_instance_id = meta.at("goal_instance_id").get<std::uint32_t>();
-  if (!meta.at("goal_node").is_null()) map.meta.goal_node = meta.at("goal_node").get<int>();
-  const int image_count = meta.at("image_count").get<int>();
-  require(image_count >= 1 && image_count <= 1'000'000, "image_count = {}: expected 1..1000000", image_count);
-  const json& files = meta.at("files");
-  const bool has_images = meta.at("has_images").get<bool>();
+  r.config(meta, "camera", "camera", map.meta.camera, /*complete=*/true);
+  r.config(meta, "perception", "perception", map.meta.perception);
+  map.meta.window = r.integerIn(meta, "window", "window", 1, 1000);
+  map.meta.source = r.string(meta, "source", "source");
+  if (!r.at(meta, "goal_instance_id", "goal_instance_id").is_null())
+    map.meta.goal_instance_id = r.uint32(meta, "goal_instance_id", "goal_instance_id");
+  if (!r.at(meta, "goal_node", "goal_node").is_null())
+    map.meta.goal_node = r.integerIn(meta, "goal_node", "goal_node", 0, std::numeric_limits<int>::max());
+  const int image_count = r.integerIn(meta, "image_count", "image_count", 1, 1'000'000);
+  const json& files = r.object(meta, "files", "files");
+  const bool has_images = r.boolean(meta, "has_images", "has_images");
+  const int node_count = r.integerIn(meta, "node_count", "node_count", 0, std::numeric_limits<int>::max());
+  const std::uint64_t edge_count = r.uint64(meta, "edge_count", "edge_count");
   for (int i = 0; i < image_count; ++i) {
     const std::string rel = "segments/" + imageName(i, "json");
-    map.segments.push_back(segmentsFromJson(parseJson(readListed(dir, files, rel), rel), i, map.meta.camera));
+    map.segments.push_back(segmentsFromJson(parseJson(readListed(r, dir, files, rel), rel), rel, map.meta.camera));
     if (has_images) {
-      const std::string png = readListed(dir, files, "images/" + imageName(i, "png"));
-      cv::Mat bgr = cv::imdecode(cv::Mat(1, static_cast<int>(png.size()), CV_8UC1, const_cast<char*>(png.data())),
-                                 cv::IMREAD_COLOR);
-      require(!bgr.empty(), "images/{} cannot be decoded", imageName(i, "png"));
-      cv::Mat rgb;
-      cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-      map.images.push_back(rgb);
+      const std::string name = "images/" + imageName(i, "png");
+      map.images.push_back(decodeImage(readListed(r, dir, files, name), "'" + name + "'", cv::IMREAD_COLOR));
+      cv::cvtColor(map.images.back(), map.images.back(), cv::COLOR_BGR2RGB);
     }
   }
-  map.graph = graphFromJson(parseJson(readListed(dir, files, "graph.json"), "graph.json"), image_count);
-  require(map.graph.nodeCount() == meta.at("node_count").get<int>(), "graph.json has {} nodes, map.json says {}",
-          map.graph.nodeCount(), meta.at("node_count").get<int>());
-  require(map.graph.edges().size() == meta.at("edge_count").get<std::size_t>(),
-          "graph.json has {} distinct edges, map.json says {}", map.graph.edges().size(),
-          meta.at("edge_count").get<std::size_t>());
+  map.graph = graphFromJson(parseJson(readListed(r, dir, files, "graph.json"), "graph.json"), image_count);
+  require(map.graph.nodeCount() == node_count, "graph.json has {} nodes, map.json says {}", map.graph.nodeCount(),
+          node_count);
+  require(map.graph.edges().size() == edge_count, "graph.json has {} distinct edges, map.json says {}",
+          map.graph.edges().size(), edge_count);
   map.validate();
   return map;
 }

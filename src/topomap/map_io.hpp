@@ -4,9 +4,11 @@
 //   MAP/graph.json          nodes and edges
 //   MAP/segments/NNNNN.json one per teach image: segment boxes, RLE masks, descriptors
 //   MAP/images/NNNNN.png    teach RGB (optional)
-// Written atomically (a temporary folder renamed into place). Loading checks
-// everything and throws tango::Error naming the file and the problem; it never crashes
-// on a damaged or truncated map.
+//   MAP/.tango-output       marker: "tango-topomap" (core/output_dir.hpp)
+// Written atomically (a temporary folder renamed into place); an existing folder is
+// replaced only if it is a map. Loading checks every field's type and range and throws
+// tango::Error naming the file, the key and the problem; it never crashes on a damaged
+// or truncated map.
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -10,6 +10,7 @@
 #include "core/atomic_file.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/json_reader.hpp"
 #include "core/npy.hpp"
 #include "perception/segment_matcher.hpp"
 #include "perception/segmenter.hpp"
@@ -36,27 +37,22 @@ TeachRun loadTeachRun(const fs::path& dir) {
   TeachRun run;
   run.source = dir.string();
   const fs::path ep = dir / "episode.json";
-  if (fs::exists(ep) && readTextFile(ep.string()).find("\"tango-episode\"") != std::string::npos) {
-    // A benchmark episode folder (sim/dataset.hpp): its own validated loader.
-    const sim::EpisodeFolder folder = sim::loadEpisodeFolder(dir);
-    run.frames = folder.frames;
-    run.camera = folder.episode.teach_camera;
-    run.goal_instance_id = folder.episode.goal_instance_id;
-    return run;
-  }
   if (fs::exists(ep)) {
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(readTextFile(ep.string()));
-      require(j.is_object(), "expected a JSON object");
-      if (j.contains("camera")) applyJson(fieldsOf(run.camera), j.at("camera"), ep.string() + " camera");
-      if (j.contains("goal_instance_id") && !j.at("goal_instance_id").is_null())
-        run.goal_instance_id = j.at("goal_instance_id").get<std::uint32_t>();
-    } catch (const nlohmann::json::exception& e) {
-      fail("'{}': {}", ep.string(), e.what());
-    } catch (const Error& e) {
-      fail("'{}': {}", ep.string(), e.what());
+    const nlohmann::json j = parseJsonText(readTextFile(ep.string()), ep.string());
+    require(j.is_object(), "'{}': expected a JSON object", ep.string());
+    if (j.contains("format")) {
+      // A benchmark episode folder (sim/dataset.hpp): its own validated loader, which
+      // refuses any other format.
+      const sim::EpisodeFolder folder = sim::loadEpisodeFolder(dir);
+      run.frames = folder.frames;
+      run.camera = folder.episode.teach_camera;
+      run.goal_instance_id = folder.episode.goal_instance_id;
+      return run;
     }
+    const JsonReader r{ep.string()};
+    if (j.contains("camera")) r.config(j, "camera", "camera", run.camera);
+    if (j.contains("goal_instance_id") && !j.at("goal_instance_id").is_null())
+      run.goal_instance_id = r.uint32(j, "goal_instance_id", "goal_instance_id");
   }
   run.camera.validate();
   for (int i = 0;; ++i) {

@@ -5,9 +5,9 @@
 //                            (consecutive from 0; the first missing number ends the run)
 //   DIR/instances/NNNNN.png  16-bit instance ids per pixel (optional; needed by gt perception)
 //   DIR/depth/NNNNN.npy      float32 planar depth in metres (optional)
-// A benchmark episode folder (episode.json with "format": "tango-episode", see
-// sim/dataset.hpp) is read with sim::loadEpisodeFolder: teach camera and goal instance
-// from the episode. Otherwise:
+// An episode.json with a "format" key is a benchmark episode folder (sim/dataset.hpp),
+// read with sim::loadEpisodeFolder (any format but "tango-episode" is an error): teach
+// camera and goal instance from the episode. Otherwise:
 //   DIR/episode.json         optional object with
 //                              "camera": { CameraConfig keys }  (defaults where absent)
 //                              "goal_instance_id": integer     (the goal object)

@@ -94,10 +94,10 @@ TEST(DatasetCommandArgs, RejectsBadArguments) {
   expectError(test::runTango("dataset make --config " + (dir / "missing.yaml").string() + " --out " + (dir / "a").string()),
               "missing.yaml");
   test::writeBytes(dir / "file", "x");
-  expectError(test::runTango("dataset make --houses 1 --out " + (dir / "file").string()), "is a file");
+  expectError(test::runTango("dataset make --houses 1 --out " + (dir / "file").string()), "is not a folder");
   fs::create_directories(dir / "full");
   test::writeBytes(dir / "full" / "keep.txt", "x");
-  expectError(test::runTango("dataset make --houses 1 --out " + (dir / "full").string()), "without dataset.json");
+  expectError(test::runTango("dataset make --houses 1 --out " + (dir / "full").string()), "tango did not write");
   EXPECT_TRUE(fs::is_regular_file(dir / "full" / "keep.txt"));
   EXPECT_NE(test::runTango("dataset make --houses 1").exit_code, 0);  // --out is required (CLI11 message)
   expectError(test::runTango("dataset check " + (dir / "nowhere").string()), "missing dataset.json");

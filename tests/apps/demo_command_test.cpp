@@ -39,7 +39,7 @@ TEST(DemoCommand, RefusesToReplaceAFolderItDidNotWrite) {
   const test::CommandRun r = test::runTango(kSmall + out.string());
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("tango: error: "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("is not an earlier demo's"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("tango did not write"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(out / "dataset" / "thesis.tex"));
 }
 

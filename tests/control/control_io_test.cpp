@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -92,6 +95,31 @@ TEST(LoadSegmentsInput, ListsAndInstanceImages) {
 
   tango::test::writeBytes(dir / "bad.txt", "1 2\n");
   EXPECT_THROW(loadSegmentsInput(dir / "bad.txt", in), Error);
+}
+
+// Before: an unparsable line was skipped as if it were blank, so a damaged file steered.
+TEST(LoadSegmentsInput, EveryNonBlankLineMustParse) {
+  const auto dir = tango::test::tempDir("segs_bad");
+  ControlInput in;
+  for (const char* text : {"1 100 50\nhello world\n", "1 100 50\nabc 1 2\n", "nan 1 2\n", "1 2 3 4\n", "1\n",
+                           "1 100 50\n\x01\x02\n"}) {
+    tango::test::writeBytes(dir / "bad.txt", text);
+    EXPECT_THROW(loadSegmentsInput(dir / "bad.txt", in), Error) << text;
+  }
+  tango::test::writeBytes(dir / "ok.txt", "  \t\n# only a comment\n1 2 3 # trailing\r\n");
+  loadSegmentsInput(dir / "ok.txt", in);
+  EXPECT_EQ(in.segments->size(), 1u);
+  EXPECT_THROW(loadSegmentsInput("/dev/zero", in), Error);
+  EXPECT_THROW(loadSegmentsInput(dir, in), Error);  // a folder
+}
+
+// Before: --depth-scale 0 (or negative) was accepted and zeroed every depth.
+TEST(LoadControlArray, DepthScaleMustBePositive) {
+  const auto dir = tango::test::tempDir("scale");
+  writeNpy(dir / "mm.npy", cv::Mat(4, 5, CV_16UC1, cv::Scalar(1500)));
+  EXPECT_FLOAT_EQ(loadControlArray(dir / "mm.npy", ArrayKind::kDepth, 0.001).at<float>(0, 0), 1.5f);
+  for (double scale : {0.0, -0.001, std::nan(""), std::numeric_limits<double>::infinity()})
+    EXPECT_THROW(loadControlArray(dir / "mm.npy", ArrayKind::kDepth, scale), Error) << scale;
 }
 
 TEST(ControlOutputJson, SummarisesTheStep) {

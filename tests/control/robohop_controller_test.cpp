@@ -57,6 +57,17 @@ TEST(RoboHopCommand, RejectsNonFiniteSegments) {
   EXPECT_THROW(roboHopCommand({}, 1, RoboHopConfig{}, false, dbg), Error);
 }
 
+// Before: a centroid at x = 1e22 gave a yaw of ~1e20 rad (the offset is unbounded).
+TEST(RoboHopCommand, RejectsCentroidsOutsideTheImage) {
+  RoboHopDebug dbg;
+  for (const SegmentCost& bad : {SegmentCost{1, 1e22, 10}, SegmentCost{1, -0.5, 10}, SegmentCost{1, 319.5, 10},
+                                 SegmentCost{1, 10, -1}, SegmentCost{150, 400, 10}})  // outliers too
+    EXPECT_THROW(roboHopCommand({bad, {2, 20, 20}}, 320, RoboHopConfig{}, false, dbg), Error) << bad.x;
+  // The image's first and last columns are valid centroids: |yaw| <= gain.
+  const Command edge = roboHopCommand({{0, 319, 10}, {5, 0, 10}}, 320, RoboHopConfig{}, false, dbg);
+  EXPECT_LE(std::abs(edge.yaw_rad), RoboHopConfig{}.gain);
+}
+
 TEST(SegmentsFromGoalMask, OneSegmentPerConnectedRegionOfEqualValue) {
   cv::Mat g(4, 6, CV_32FC1, cv::Scalar(100));
   g(cv::Rect(0, 0, 2, 2)).setTo(1.0f);  // cols 0-1, rows 0-1

@@ -86,6 +86,38 @@ TEST(Config, OverridesUseDottedKeys) {
   EXPECT_THROW(applyOverrides(c, {"novalue"}), Error);
 }
 
+// Before: the value was pasted into YAML text, so a newline in it set a second key.
+TEST(Config, AnOverrideSetsOnlyTheKeyItNames) {
+  Outer c;
+  EXPECT_THROW(applyOverrides(c, {"steps=1\nflag: true"}), Error);
+  EXPECT_THROW(applyOverrides(c, {"name=x\nsteps: 3"}), Error);
+  EXPECT_THROW(applyOverrides(c, {"inner.gain=1\n  labels: [x]"}), Error);
+  EXPECT_EQ(c.steps, 500);
+  EXPECT_FALSE(c.flag);
+  EXPECT_EQ(c.inner.labels.size(), 2u);
+  // Characters that mean something in YAML text stay inside the one value.
+  applyOverrides(c, {"name='a: b # c'"});
+  EXPECT_EQ(c.name, "a: b # c");
+  EXPECT_THROW(applyOverrides(c, {"steps.x=1"}), Error);      // a value, not a group
+  EXPECT_THROW(applyOverrides(c, {"inner..gain=1"}), Error);  // empty component
+  EXPECT_THROW(applyOverrides(c, {"=1"}), Error);
+  applyOverrides(c, {"name="});
+  EXPECT_EQ(c.name, "");
+}
+
+// Before: a list or mapping where a scalar is expected, or a key that is itself a list,
+// escaped as a yaml-cpp exception (the CLI's "internal error", exit 2).
+TEST(Config, NonScalarValuesAndKeysAreTangoErrors) {
+  Outer c;
+  for (const char* text : {"steps: [1, 2]\n", "steps: {a: 1}\n", "flag: [true]\n", "name: {a: b}\n",
+                           "name: [a]\n", "inner:\n  gain: [0.1]\n", "inner:\n  labels: [[a]]\n",
+                           "inner:\n  labels: [{a: 1}]\n", "? [a, b]\n: 1\n", "inner:\n  ? {x: 1}\n  : 2\n",
+                           "camera: [1]\n"})
+    EXPECT_THROW(loadYamlText(c, text), Error) << text;
+  for (const char* o : {"steps={a: 1}", "steps=[1]", "inner.labels={a: 1}", "inner=5", "name=[a]"})
+    EXPECT_THROW(applyOverrides(c, {o}), Error) << o;
+}
+
 TEST(Config, EveryFieldSurvivesYamlRoundTrip) {
   Outer a;
   a.steps = 7;

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -43,26 +46,123 @@ TEST(Npy, RejectsDamage) {
     EXPECT_THROW(readNpy(dir / name), Error) << name;
 }
 
+// An npy header as the crash reports had it: `dict` padded to `header_bytes`.
+std::string npyBytes(const std::string& dict, std::size_t data_bytes) {
+  std::string header = dict + "\n";
+  std::string out = "\x93NUMPY";
+  out += std::string("\x01\x00", 2);
+  out.push_back(static_cast<char>(header.size() & 0xff));
+  out.push_back(static_cast<char>(header.size() >> 8));
+  return out + header + std::string(data_bytes, '\0');
+}
+
+// Before: std::regex_search recursed per character and overflowed the stack on long
+// runs of spaces or long descr/shape strings (SIGSEGV).
+TEST(Npy, LongHeaderRunsAreParsedWithoutRecursion) {
+  const fs::path dir = test::tempDir("npy_long");
+  test::writeBytes(dir / "spaces.npy", npyBytes("{'descr': '<f4', 'fortran_order': False, 'shape': (2, 3)," +
+                                                    std::string(60000, ' ') + "}", 24));
+  EXPECT_EQ(readNpy(dir / "spaces.npy").size(), cv::Size(3, 2));
+  test::writeBytes(dir / "descr.npy", npyBytes("{'descr': '" + std::string(60000, 'f') +
+                                                   "', 'fortran_order': False, 'shape': (2, 3), }", 24));
+  EXPECT_THROW(readNpy(dir / "descr.npy"), Error);
+  test::writeBytes(dir / "shape.npy", npyBytes("{'descr': '<f4', 'fortran_order': False, 'shape': (" +
+                                                   std::string(20000, '1') + ", 3), }", 24));
+  EXPECT_THROW(readNpy(dir / "shape.npy"), Error);
+}
+
+// Before: (-240, -320) read as (240, 320); a 64-byte header declaring 4 TB was allocated
+// before the size check.
+TEST(Npy, ShapesAreCheckedBeforeAnythingIsAllocated) {
+  const fs::path dir = test::tempDir("npy_shape");
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"{'descr': '<f4', 'fortran_order': False, 'shape': (-2, -3), }", "negative dimension"},
+      {"{'descr': '<f8', 'fortran_order': False, 'shape': (1048575, 1048575, 4), }", "its header says"},
+      {"{'descr': '<f4', 'fortran_order': False, 'shape': (2, 3), 'x': 1}", "unknown key"},
+      {"{'descr': '<f4', 'fortran_order': False, 'shape': (2, 3)", "expected '}'"},
+      {"{'descr': '<c8', 'fortran_order': False, 'shape': (2, 3), }", "not supported"},
+      {"{'descr': [('a', '<f4')], 'fortran_order': False, 'shape': (2, 3), }", "structured"},
+      {"{'descr': '<f4', 'fortran_order': False, 'shape': (0, 3), }", "out of range"},
+  };
+  for (const auto& [dict, needle] : cases) {
+    test::writeBytes(dir / "x.npy", npyBytes(dict, 24));
+    try {
+      readNpy(dir / "x.npy");
+      ADD_FAILURE() << dict;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  }
+  test::writeBytes(dir / "extra.npy", npyBytes("{'descr': '<f4', 'fortran_order': False, 'shape': (2, 3), }", 25));
+  EXPECT_THROW(readNpy(dir / "extra.npy"), Error);  // a byte more than the shape holds
+}
+
 TEST(AtomicDir, RemovesTemporaryFolderWithoutCommit) {
   const fs::path dir = test::tempDir("atomic");
   {
-    AtomicDir out(dir / "result");
+    AtomicDir out(dir / "result", "tango-test");
     writeFileAtomic(out.path() / "x.txt", "partial");
   }
   EXPECT_FALSE(fs::exists(dir / "result"));
   EXPECT_TRUE(fs::is_empty(dir));
 }
 
-TEST(AtomicDir, CommitReplacesExistingFolder) {
+TEST(AtomicDir, CommitReplacesAFolderOfItsOwnKind) {
   const fs::path dir = test::tempDir("atomic2");
-  fs::create_directories(dir / "result");
-  writeFileAtomic(dir / "result" / "old.txt", "old");
-  AtomicDir out(dir / "result");
+  {
+    AtomicDir first(dir / "result", "tango-test");
+    writeFileAtomic(first.path() / "old.txt", "old");
+    first.commit();
+  }
+  AtomicDir out(dir / "result", "tango-test");
   writeFileAtomic(out.path() / "new.txt", "new");
   out.commit();
   EXPECT_TRUE(fs::exists(dir / "result" / "new.txt"));
   EXPECT_FALSE(fs::exists(dir / "result" / "old.txt"));
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+}
+
+// Before: commit() replaced whatever was at the final path (`map build --out ~/thesis`
+// deleted the folder's contents).
+TEST(AtomicDir, RefusesToReplaceWhatTangoDidNotWrite) {
+  const fs::path dir = test::tempDir("atomic3");
+  fs::create_directories(dir / "thesis");
+  test::writeBytes(dir / "thesis" / "chapter1.tex", "years of work");
+  EXPECT_THROW(AtomicDir(dir / "thesis", "tango-topomap"), Error);
+  test::writeBytes(dir / "notes.txt", "mine");
+  EXPECT_THROW(AtomicDir(dir / "notes.txt", "tango-topomap"), Error);
+  {
+    AtomicDir other(dir / "dataset", "tango-dataset");
+    other.commit();
+  }
+  EXPECT_THROW(AtomicDir(dir / "dataset", "tango-topomap"), Error);  // another kind of tango folder
+  // A folder that appears while the work runs is checked again at commit.
+  AtomicDir late(dir / "late", "tango-topomap");
+  fs::create_directories(dir / "late");
+  test::writeBytes(dir / "late" / "x", "mine");
+  EXPECT_THROW(late.commit(), Error);
+  EXPECT_EQ(test::readBytes(dir / "thesis" / "chapter1.tex"), "years of work");
+  EXPECT_EQ(test::readBytes(dir / "notes.txt"), "mine");
+  EXPECT_EQ(test::readBytes(dir / "late" / "x"), "mine");
+}
+
+// Before: kill -9 during `dataset make` left .<out>.tmp-<pid>-* folders nobody removed.
+TEST(AtomicDir, RemovesTemporariesOfDeadProcessesOnly) {
+  const fs::path dir = test::tempDir("stale");
+  const pid_t dead = ::fork();
+  if (dead == 0) ::_exit(0);
+  ::waitpid(dead, nullptr, 0);  // reaped: no such process any more
+  const fs::path stale_dir = dir / fmt::format(".ds.tmp-{}-0", dead);
+  const fs::path stale_file = dir / fmt::format(".summary.md.tmp-{}-3", dead);
+  const fs::path live = dir / fmt::format(".ds.tmp-{}-1", ::getppid());  // a live process: kept
+  const fs::path lookalike = dir / ".ds.tmp-notapid-0";
+  for (const auto& p : {stale_dir, live, lookalike}) fs::create_directories(p / "episode");
+  test::writeBytes(stale_file, "partial");
+  AtomicDir out(dir / "ds", "tango-dataset");
+  EXPECT_FALSE(fs::exists(stale_dir));
+  EXPECT_FALSE(fs::exists(stale_file));
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_TRUE(fs::exists(lookalike));
 }
 
 TEST(Image, ReadRejectsCorruptFile) {

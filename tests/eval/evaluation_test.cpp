@@ -2,11 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/file_lock.hpp"
 #include "eval/results_store.hpp"
 #include "sim/dataset_maker.hpp"
 #include "test_util.hpp"
@@ -89,6 +94,88 @@ TEST(Evaluation, RefusesToMixConfigurations) {
   evaluateDataset(dataset(), dir, c, false);
   c.success_distance_m = 0.5;
   EXPECT_THROW(evaluateDataset(dataset(), dir, c, false), Error);
+}
+
+using test::errorOf;
+
+EvalConfig tinyConfig() {
+  EvalConfig c = smallConfig();
+  c.controllers = {"robohop"};
+  c.goal_sources = {"gt-metric"};
+  c.max_steps = 5;
+  c.threads = 1;
+  return c;
+}
+
+// Before: two evals on one --out wrote every run twice (no lock).
+TEST(Evaluation, OneEvaluationPerResultsFolder) {
+  const auto dir = test::tempDir("lock");
+  evaluateDataset(dataset(), dir / "out", tinyConfig(), false);
+  const FileLock held(dir / "out" / kEvalLockFile, "test");  // as a running evaluation holds it
+  EXPECT_NE(errorOf([&] { evaluateDataset(dataset(), dir / "out", tinyConfig(), false); }).find("in use by another"),
+            std::string::npos);
+}
+
+// Before: --out on a folder of the user's was written into; on a file it was an internal error.
+TEST(Evaluation, RefusesOutputFoldersItDidNotWrite) {
+  const auto dir = test::tempDir("foreign");
+  fs::create_directories(dir / "mine");
+  test::writeBytes(dir / "mine" / "notes.txt", "mine");
+  test::writeBytes(dir / "file", "mine");
+  EXPECT_THROW(evaluateDataset(dataset(), dir / "mine", tinyConfig(), false), Error);
+  EXPECT_THROW(evaluateDataset(dataset(), dir / "file", tinyConfig(), false), Error);
+  EXPECT_EQ(test::readBytes(dir / "file"), "mine");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir / "mine"), fs::directory_iterator()), 1);
+}
+
+// Before: gt-metric runs never read the teach images, so a dataset `tango dataset check`
+// rejects evaluated with exit 0.
+TEST(Evaluation, TeachImagesAreCheckedForEveryGoalSource) {
+  const auto dir = test::tempDir("teach");
+  fs::copy(dataset(), dir / "ds", fs::copy_options::recursive);
+  const sim::DatasetIndex index = sim::loadDatasetIndex(dir / "ds");
+  fs::remove(dir / "ds" / index.episodes[0] / "depth" / "00002.png");
+  EXPECT_NE(errorOf([&] { evaluateDataset(dir / "ds", dir / "out", tinyConfig(), false); }).find("depth/ has"),
+            std::string::npos);
+}
+
+// Before: the first episodes *this process* reached were recorded, so a resumed
+// evaluation recorded other episodes than an uninterrupted one.
+TEST(Evaluation, ResumedEvaluationRecordsTheSameEpisodes) {
+  const auto dir = test::tempDir("record");
+  EvalConfig c = tinyConfig();
+  c.record_episodes = 1;
+  c.difficulties = {"easy", "hard"};  // two runs per episode
+  evaluateDataset(dataset(), dir / "full", c, false);
+  evaluateDataset(dataset(), dir / "cut", c, false, /*stop_after=*/2);  // the first episode, complete
+  evaluateDataset(dataset(), dir / "cut", c, false);
+  const auto names = [](const fs::path& d) {
+    std::vector<std::string> n;
+    for (const auto& e : fs::directory_iterator(d / "recordings")) n.push_back(e.path().filename().string());
+    std::sort(n.begin(), n.end());
+    return n;
+  };
+  EXPECT_EQ(names(dir / "cut"), names(dir / "full"));
+  EXPECT_EQ(names(dir / "full").size(), 1u);
+}
+
+// Before: temporaries of a killed evaluation stayed in its folder for good.
+TEST(Evaluation, ResumingRemovesTemporariesOfKilledRuns) {
+  const auto dir = test::tempDir("stale");
+  EvalConfig c = tinyConfig();
+  c.pictures = true;
+  evaluateDataset(dataset(), dir / "out", c, false);
+  const pid_t dead = ::fork();
+  if (dead == 0) ::_exit(0);
+  ::waitpid(dead, nullptr, 0);
+  const fs::path pictures = fs::directory_iterator(dir / "out" / "pictures")->path();
+  const fs::path stale_file = pictures / fmt::format(".run.png.tmp-{}-0", dead);
+  const fs::path stale_dir = dir / "out" / "recordings" / "ep" / fmt::format(".run.tmp-{}-1", dead);
+  test::writeBytes(stale_file, "partial");
+  fs::create_directories(stale_dir / "frames");
+  EXPECT_EQ(evaluateDataset(dataset(), dir / "out", c, false).runs_done, 0);
+  EXPECT_FALSE(fs::exists(stale_file));
+  EXPECT_FALSE(fs::exists(stale_dir));
 }
 
 TEST(Evaluation, MalformedDatasetsAndConfigsAreErrors) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 
 #include "core/error.hpp"
 #include "eval/report.hpp"
@@ -42,6 +43,30 @@ TEST(ResultsStore, ResumesWithoutLossOrDuplicates) {
   EXPECT_EQ(all[0].key.episode_id, "a");
   EXPECT_DOUBLE_EQ(all[0].spl, 0.75);
   EXPECT_EQ(all[2].key.episode_id, "c");
+}
+
+// Before: `eval report` counted a run that appears twice (two evals on one folder) twice,
+// while resuming refused the folder; both read through one parser now and refuse it.
+TEST(ResultsStore, ReportAndResumeBothRefuseARunListedTwice) {
+  const auto dir = test::tempDir("dup");
+  {
+    ResultsStore store(dir / "results.jsonl");
+    store.append(makeResult("a", "tango", "easy", true, 0.75));
+    store.append(makeResult("b", "tango", "easy", true, 0.5));
+  }
+  const std::string text = test::readBytes(dir / "results.jsonl");
+  test::writeBytes(dir / "results.jsonl", text + text.substr(0, text.find('\n') + 1));
+  for (const auto& attempt : std::vector<std::function<void()>>{[&] { readResults(dir / "results.jsonl"); },
+                                                                 [&] { ResultsStore again(dir / "results.jsonl"); },
+                                                                 [&] { writeReport(dir); }}) {
+    try {
+      attempt();
+      ADD_FAILURE() << "a duplicated run was accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("results.jsonl:3: run 'a|tango"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("already on line 1"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(ResultsStore, DropsTornLastLineOnly) {

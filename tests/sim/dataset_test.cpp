@@ -231,6 +231,24 @@ TEST_F(DamagedEpisode, BadValues) {
   expectLoadError(dir_, "missing key 'scene.fingerprint'");
 }
 
+// Before: `camera: {}` loaded as the default camera, goal instance -1 as 4294967295,
+// version true as 1, and an id of "../../../x" named a folder outside eval's --out.
+TEST_F(DamagedEpisode, IncompleteCamerasWrongTypesAndPathLikeIdsAreErrors) {
+  editJson([](auto& j) { j["robot_camera"] = nlohmann::json::object(); });
+  expectLoadError(dir_, "missing key 'robot_camera.hfov_deg'");
+  editJson([](auto& j) { j["teach"]["camera"].erase("width"); });
+  expectLoadError(dir_, "missing key 'teach.camera.width'");
+  editJson([](auto& j) { j["id"] = "../../../x"; });
+  expectLoadError(dir_, "episode id '../../../x': expected a plain name");
+  editJson([](auto& j) { j["goal"]["instance_id"] = -1; });
+  expectLoadError(dir_, "'goal.instance_id' = -1: expected an unsigned integer");
+  editJson([](auto& j) { j["version"] = true; });
+  expectLoadError(dir_, "'version' = true: expected an integer");
+  fs::remove(dir_ / "episode.json");
+  fs::create_symlink("/dev/zero", dir_ / "episode.json");
+  expectLoadError(dir_, "not a regular file");
+}
+
 TEST(Dataset, SaveRejectsInconsistentFrames) {
   const fs::path dir = test::tempDir("ds_bad") / "ep";
   const Episode e = syntheticEpisode(3);

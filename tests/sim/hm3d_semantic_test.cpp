@@ -56,6 +56,8 @@ TEST(Hm3dSemanticTable, MalformedLinesNameTheLine) {
   const auto dir = test::tempDir("bad");
   const auto txt = dir / "s.semantic.txt";
   EXPECT_NE(errorOf(dir / "absent.txt").find("does not exist"), std::string::npos);
+  EXPECT_NE(errorOf("/dev/zero").find("not a regular file"), std::string::npos);  // before: read without end
+  EXPECT_NE(errorOf(dir).find("it is a folder"), std::string::npos);
   test::writeText(txt, "HM3D Annotations\n1,D5C4B6,\"wall\",0\n");
   EXPECT_NE(errorOf(txt).find("line 1"), std::string::npos);
   test::writeText(txt, "HM3D Semantic Annotations\n1,D5C4B6,\"wall\",0\n2,D5C4B7,\"wall\"\n");

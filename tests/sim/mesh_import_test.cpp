@@ -56,16 +56,7 @@ void expectThreeBoxes(const Scene& scene) {
   EXPECT_NO_THROW(scene.validate());
 }
 
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected tango::Error";
-  return "";
-}
+using test::errorOf;
 
 TEST(CategoryFromName, StripsSuffixesAndMapsSynonyms) {
   EXPECT_EQ(categoryFromName("chair_3"), "chair");
@@ -297,6 +288,28 @@ TEST(MeshImport, ParserHangsAndAbortsBecomeErrors) {
   EXPECT_NE(errorOf([&] { importMesh(dir / "cut.ply", options); }).find("cut.ply"), std::string::npos);
 }
 
+// Before: the default timeout was 600 s whatever the file; now seconds for a small file.
+TEST(MeshImport, ParserTimeoutScalesWithTheFileSize) {
+  MeshImportOptions options;
+  EXPECT_DOUBLE_EQ(options.parserTimeout(0), 5.0);          // the base
+  EXPECT_DOUBLE_EQ(options.parserTimeout(1 << 20), 6.0);    // + 1 s per MiB
+  EXPECT_DOUBLE_EQ(options.parserTimeout(200 << 20), 205.0);
+  options.timeout_s = 30;
+  EXPECT_DOUBLE_EQ(options.parserTimeout(200 << 20), 30.0);  // an explicit timeout wins
+  options.max_memory_mb = 10;
+  EXPECT_THROW(options.validate(), Error);
+}
+
+// The two Collada files of issue 15 (tests/fuzz/seeds/mesh): one ran until the 600 s
+// timeout growing by ~115 MB/s, one died without a clean error.
+TEST(MeshImport, IssueFifteenColladaFilesFailFast) {
+  const auto seeds = test::sourceDir() / "tests" / "fuzz" / "seeds" / "mesh";
+  for (const char* name : {"dae_parser_stalls.dae", "dae_negative_count.dae"}) {
+    const std::string error = errorOf([&] { importMesh(seeds / name); });
+    EXPECT_NE(error.find(name), std::string::npos) << error;
+  }
+}
+
 TEST(MeshImport, PolygonsWithoutTriangulateAreErrors) {
   const auto dir = test::tempDir("quad");
   test::writeText(dir / "quad.obj", "o q\nv 0 0 0\nv 1 0 0\nv 1 0 1\nv 0 0 1\nf 1 2 3 4\n");
@@ -324,7 +337,7 @@ TEST(MeshImport, BadSideFilesAndOptionsAreErrors) {
   options.up_axis = "x";
   EXPECT_NE(errorOf([&] { importMesh(dir / "room.obj", options); }).find("up_axis"), std::string::npos);
   options = {};
-  options.timeout_s = -1.0;
+  options.timeout_s = -1.0;  // 0 is valid: from the file size
   EXPECT_NE(errorOf([&] { importMesh(dir / "room.obj", options); }).find("timeout_s"), std::string::npos);
   options = {};
   options.unit_scale = 0.0;

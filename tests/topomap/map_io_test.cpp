@@ -88,6 +88,20 @@ void expectRejected(const fs::path& map, const std::string& what) {
   }
 }
 
+// Saves `map` to `m`, edits one of its JSON files and expects loadMap to reject it. Listed
+// files get a matching checksum, so the damage reaches the field checks.
+void expectEditRejected(const TopoMap& map, const fs::path& m, const std::string& file,
+                        const std::function<void(json&)>& edit, const std::string& needle) {
+  saveMap(map, m);
+  json j = json::parse(tango::test::readBytes(m / file));
+  edit(j);
+  if (file == "map.json")
+    tango::test::writeBytes(m / file, j.dump());
+  else
+    rewriteListed(m, file, j.dump());
+  expectRejected(m, needle);
+}
+
 TEST(MapIo, RejectsDamagedMapsWithClearMessages) {
   const auto f = test::makeGtFixture(4);
   const fs::path root = tango::test::tempDir("damage");
@@ -95,18 +109,9 @@ TEST(MapIo, RejectsDamagedMapsWithClearMessages) {
     saveMap(f.map, root / name);
     return root / name;
   };
-  // Edits one JSON file of a fresh copy and expects loadMap to reject it. Listed files get
-  // a matching checksum, so the damage reaches the semantic checks.
   const auto rejectsJsonEdit = [&](const std::string& name, const std::string& file,
                                    const std::function<void(json&)>& edit, const std::string& needle) {
-    const fs::path m = fresh(name);
-    json j = json::parse(tango::test::readBytes(m / file));
-    edit(j);
-    if (file == "map.json")
-      tango::test::writeBytes(m / file, j.dump());
-    else
-      rewriteListed(m, file, j.dump());
-    expectRejected(m, needle);
+    expectEditRejected(f.map, root / name, file, edit, needle);
   };
   expectRejected(root / "nothing", "not a map folder");
   {
@@ -146,7 +151,7 @@ TEST(MapIo, RejectsDamagedMapsWithClearMessages) {
     fs::remove(m / "images/00002.png");
     expectRejected(m, "missing");
   }
-  rejectsJsonEdit("edge_range", "graph.json", [](json& j) { j["edges"][0][1] = 100000; }, "outside nodes");
+  rejectsJsonEdit("edge_range", "graph.json", [](json& j) { j["edges"][0][1] = 100000; }, "edges[0][1]' = 100000");
   rejectsJsonEdit(
       "edge_dup", "graph.json",
       [](json& j) {
@@ -154,16 +159,75 @@ TEST(MapIo, RejectsDamagedMapsWithClearMessages) {
         j["edges"].erase(j["edges"].begin() + 1);
       },
       "distinct edges");
-  rejectsJsonEdit("edge_kind", "graph.json", [](json& j) { j["edges"][0][2] = 5; }, "edge kind 5");
-  rejectsJsonEdit("node_type", "graph.json", [](json& j) { j["nodes"][0][3] = "left"; }, "malformed field");
+  rejectsJsonEdit("edge_kind", "graph.json", [](json& j) { j["edges"][0][2] = 5; }, "(kind: 0 intra, 1 inter)' = 5");
+  rejectsJsonEdit("node_type", "graph.json", [](json& j) { j["nodes"][0][3] = "left"; },
+                  "nodes[0][3] (centroid x)' = \"left\": expected a finite number");
   rejectsJsonEdit("rle", "segments/00000.json", [](json& j) { j["segments"][0]["rle"].push_back(5); }, "runs cover");
   rejectsJsonEdit("area", "segments/00000.json", [](json& j) { j["segments"][0]["area"] = 3; }, "area 3");
   rejectsJsonEdit("bbox", "segments/00000.json", [](json& j) { j["segments"][0]["bbox"][0] = 1000; },
-                  "outside the 320x240");
+                  "segments[0].bbox[0]' = 1000: expected an integer in [0, 319]");
   rejectsJsonEdit("seg_size", "segments/00002.json", [](json& j) { j["width"] = 1 << 30; },
                   "segments are 1073741824x240");
   rejectsJsonEdit("camera", "map.json", [](json& j) { j["camera"]["hfov_deg"] = -5; }, "hfov_deg");
   rejectsJsonEdit("goal", "map.json", [](json& j) { j["goal_node"] = 123456; }, "goal node 123456");
+}
+
+// The issue 15 findings: each loaded (or overflowed) before, now an error naming the field.
+TEST(MapIo, FieldsOfTheWrongTypeOrRangeAreErrors) {
+  const auto f = test::makeGtFixture(3);
+  const fs::path root = tango::test::tempDir("fields");
+  int n = 0;
+  const auto rejects = [&](const std::string& file, const std::function<void(json&)>& edit,
+                           const std::string& needle) {
+    expectEditRejected(f.map, root / std::to_string(n++), file, edit, needle);
+  };
+  rejects("map.json", [](json& j) { j["window"] = -1; }, "'window' = -1: expected an integer in [1, 1000]");
+  rejects("map.json", [](json& j) { j["version"] = true; }, "'version' = true: expected an integer");
+  rejects("map.json", [](json& j) { j["goal_instance_id"] = -1; }, "'goal_instance_id' = -1: expected an unsigned");
+  rejects("map.json", [](json& j) { j["camera"] = json::object(); }, "missing key 'camera.hfov_deg'");
+  rejects("map.json", [](json& j) { j["has_images"] = 1; }, "'has_images' = 1: expected true or false");
+  rejects("map.json", [](json& j) { j["image_count"] = "3"; }, "'image_count' = \"3\"");
+  rejects("map.json", [](json& j) { j["files"]["graph.json"]["bytes"] = -5; }, "files.graph.json.bytes");
+  // x + width overflowed int and passed the bounds check, then a 2 GB mask was allocated.
+  rejects("segments/00000.json", [](json& j) { j["segments"][0]["bbox"] = {2147483647, 0, 2147483647, 1}; },
+          "bbox[0]' = 2147483647: expected an integer in [0, 319]");
+  rejects("segments/00000.json", [](json& j) { j["segments"][0]["bbox"] = {300, 0, 100, 1}; },
+          "bbox[2]' = 100: expected an integer in [1, 20]");
+  rejects("segments/00000.json", [](json& j) { j["segments"][0]["rle"] = {-1, 5}; }, "rle[0]' = -1");
+  rejects("segments/00000.json", [](json& j) { j["segments"][0]["instance_id"] = 1.5; }, "instance_id' = 1.5");
+  rejects("segments/00000.json", [](json& j) { j["segments"][0]["descriptor"] = {1e300}; }, "expected a float");
+  rejects("graph.json", [](json& j) { j["nodes"][0][0] = true; }, "nodes[0][0] (image)' = true");
+}
+
+// Before: a symlink loop in a map folder escaped as std::filesystem_error (exit 2).
+TEST(MapIo, LinksToLoopsAndDevicesAreErrors) {
+  const auto f = test::makeGtFixture(2);
+  const fs::path root = tango::test::tempDir("links");
+  saveMap(f.map, root / "loop");
+  fs::remove(root / "loop" / "segments" / "00001.json");
+  fs::create_symlink(root / "loop" / "segments" / "00001.json", root / "loop" / "segments" / "00001.json");
+  expectRejected(root / "loop", "symbolic links");
+  saveMap(f.map, root / "zero");
+  fs::remove(root / "zero" / "graph.json");
+  fs::create_symlink("/dev/zero", root / "zero" / "graph.json");
+  expectRejected(root / "zero", "not a regular file");
+  saveMap(f.map, root / "meta");
+  fs::remove(root / "meta" / "map.json");
+  fs::create_symlink("/dev/zero", root / "meta" / "map.json");
+  expectRejected(root / "meta", "not a regular file");
+}
+
+// Before: saveMap replaced whatever was at `dir` (TopoMap.save onto a regular file too).
+TEST(MapIo, SaveRefusesFoldersAndFilesTangoDidNotWrite) {
+  const auto f = test::makeGtFixture(2);
+  const fs::path root = tango::test::tempDir("save");
+  fs::create_directories(root / "mine");
+  tango::test::writeBytes(root / "mine" / "notes.txt", "mine");
+  tango::test::writeBytes(root / "file", "mine");
+  EXPECT_THROW(saveMap(f.map, root / "mine"), Error);
+  EXPECT_THROW(saveMap(f.map, root / "file"), Error);
+  EXPECT_EQ(tango::test::readBytes(root / "mine" / "notes.txt"), "mine");
+  EXPECT_EQ(tango::test::readBytes(root / "file"), "mine");
 }
 
 TEST(MapIo, RefusesToSaveAnInconsistentMap) {
