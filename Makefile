@@ -3,8 +3,15 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 DEMO_OUT ?= demo_out
+# The sanitizer + fuzzer build (clang, ASan + UBSan, libFuzzer coverage): its own folder.
+SANITIZE_BUILD ?= build-sanitize
+SANITIZE_TESTS ?=       # `make check-sanitize SANITIZE_TESTS=regex`: only those CTest tests
+FUZZ_SECONDS ?= 60      # per harness
+# Every sanitizer report is fatal; leaks are reported at exit (LSan).
+SANITIZE_ENV = ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1 \
+               UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 
-.PHONY: all deps configure build test demo bench python clean
+.PHONY: all deps configure build test demo bench python clean sanitize-build check-sanitize fuzz
 
 all: build
 
@@ -31,5 +38,22 @@ bench: deps build
 python: configure
 	cmake --build $(BUILD) -j $(JOBS) --target python
 
+$(SANITIZE_BUILD)/CMakeCache.txt:
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ \
+	  -DTANGO_SANITIZE=ON -DTANGO_BUILD_FUZZERS=ON -DTANGO_BUILD_BENCH=OFF \
+	  $(if $(shell command -v ccache),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+
+sanitize-build: deps $(SANITIZE_BUILD)/CMakeCache.txt
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+
+# The whole suite (C++, Python, CLI sweeps) under ASan + UBSan.
+check-sanitize: sanitize-build
+	$(SANITIZE_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS) \
+	  $(if $(strip $(SANITIZE_TESTS)),-R '$(strip $(SANITIZE_TESTS))')
+
+# Every libFuzzer harness for FUZZ_SECONDS (tests/fuzz/run_fuzzers.sh prints the table).
+fuzz: sanitize-build
+	bash tests/fuzz/run_fuzzers.sh $(SANITIZE_BUILD) $(strip $(FUZZ_SECONDS))
+
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(SANITIZE_BUILD)

@@ -5,3 +5,18 @@ tango_add_test_suite(topomap DEPS tango::topomap)
 tango_add_test_suite(control DEPS tango::control nlohmann_json::nlohmann_json)
 tango_add_test_suite(eval DEPS tango::eval)
 tango_add_test_suite(apps DEPS tango::eval)
+
+# The CLI under hostile input: the bad-input sweep (fast version: every family but eval
+# runs and parser-stalling meshes) and kill -9 during dataset make / eval, then resume.
+# Under TANGO_SANITIZE the address-space limit of the sweep is off (ASan reserves ~20 TB).
+if(TANGO_SANITIZE)
+  set(sweep_memory 0)
+else()
+  set(sweep_memory 3072)
+endif()
+add_test(NAME bad_input_sweep
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_sweep.py --tango $<TARGET_FILE:tango> --quick
+          --jobs 2 --memory-mb ${sweep_memory})
+add_test(NAME kill_resume
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.py --tango $<TARGET_FILE:tango> --kills 10)
+set_tests_properties(bad_input_sweep kill_resume PROPERTIES TIMEOUT 1200 PROCESSORS 2)
