@@ -26,6 +26,8 @@ until its timeout) and, in families of more than 30 cases, every second case.
 import argparse
 import concurrent.futures
 import dataclasses
+import gzip
+import io
 import json
 import os
 import pathlib
@@ -37,6 +39,7 @@ import subprocess
 import sys
 import tempfile
 import time
+import zipfile
 from typing import Callable, List, Optional
 
 import numpy as np
@@ -697,6 +700,68 @@ def mesh_cases(quick):
     return cases
 
 
+def zip_bytes(members) -> bytes:
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w") as z:
+        for name, data in members:
+            z.writestr(name, data)
+    return buf.getvalue()
+
+
+def import_cases():
+    """dataset import-reference: the reference's episode zip (npy + restricted pickle) and
+    habitat-lab episode files (plain or gzipped JSON); the file is read before any scene."""
+    imp = lambda name: ["dataset", "import-reference", "--episodes", name, "--scenes", "{fx}", "--out", "{d}/o", "-q"]
+    member = "hm3d_iin_val/00800-TEEsavR23oF_1_chair_12_/agent_states.npy"
+    npy_head = lambda d: (b"\x93NUMPY\x01\x00" + struct.pack("<H", len(d) + 1) + d.encode() + b"\n")
+    obj_array = "{'descr': '|O', 'fortran_order': False, 'shape': (2,), }"
+    episode = {"episode_id": 1, "scene_id": "a/S.glb", "start_position": [0, 0, 0], "start_rotation": [0, 0, 0, 1]}
+    goal = lambda **kw: dict(episode, goals=[dict({"position": [1, 0, 1]}, **kw)])
+    cases = [Case("import", "episodes_" + name, imp(path), setup) for name, path, setup in bad_paths(".json.gz")]
+    zips = [
+        ("not_a_zip", bytes(range(256)) * 8),
+        ("empty_zip", zip_bytes([])),
+        ("no_agent_states", zip_bytes([("x/readme.txt", b"hello")])),
+        ("member_not_npy", zip_bytes([(member, b"garbage")])),
+        ("npy_not_object", zip_bytes([(member, npy_head("{'descr': '<f4', 'fortran_order': False, 'shape': (2,), }")
+                                      + b"\0" * 8)])),
+        ("pickle_garbage", zip_bytes([(member, npy_head(obj_array) + bytes(range(256)))])),
+        ("pickle_truncated", zip_bytes([(member, npy_head(obj_array) + b"\x80\x03cnumpy.core.multiarray\n_reconstruct\n")])),
+        ("pickle_forbidden_global", zip_bytes([(member, npy_head(obj_array) + b"\x80\x03cos\nsystem\nq\x00.")])),
+        ("pickle_huge_count", zip_bytes([(member, npy_head("{'descr': '|O', 'fortran_order': False, 'shape': (99999999999,), }")
+                                          + b"\x80\x03N.")])),
+        ("bad_folder_name", zip_bytes([("x/not-an-episode/agent_states.npy", npy_head(obj_array) + b"\x80\x03N.")])),
+        ("zip_slip_name", zip_bytes([("../../../../tmp/x_1_chair_1_/agent_states.npy", npy_head(obj_array) + b"\x80\x03N.")])),
+    ]
+    for name, data in zips:
+        cases.append(Case("import", "zip_" + name, imp("{d}/e.zip"), write("e.zip", data)))
+    texts = [
+        ("not_json", b"{not json"), ("no_episodes", b'{"episodes": []}'), ("episodes_not_list", b'{"episodes": 3}'),
+        ("deep_nesting", b"[" * 200000 + b"]" * 200000),
+        ("no_goal", json.dumps({"episodes": [episode]}).encode()),
+        ("rotation_not_unit", json.dumps({"episodes": [dict(goal(), start_rotation=[0, 0, 0, 3])]}).encode()),
+        ("rotation_three", json.dumps({"episodes": [dict(goal(), start_rotation=[0, 0, 1])]}).encode()),
+        ("position_nan", json.dumps({"episodes": [dict(goal(), start_position=[0, "nan", 0])]}).encode()),
+        ("object_id_past_2_64", json.dumps({"episodes": [goal(object_id="9" * 30)]}).encode()),
+        ("object_id_past_2_32", json.dumps({"episodes": [goal(object_id=4294967296)]}).encode()),
+        ("scene_id_empty", json.dumps({"episodes": [dict(goal(), scene_id="")]}).encode()),
+        ("episode_id_escape", json.dumps({"episodes": [dict(goal(), episode_id="../../x")]}).encode()),
+    ]
+    for name, data in texts:
+        cases.append(Case("import", "json_" + name, imp("{d}/e.json"), write("e.json", data)))
+        cases.append(Case("import", "gz_" + name, imp("{d}/e.json.gz"), write("e.json.gz", gzip.compress(data))))
+    cases.append(Case("import", "gz_truncated", imp("{d}/e.json.gz"),
+                      write("e.json.gz", gzip.compress(json.dumps({"episodes": [goal()]}).encode())[:30])))
+    cases.append(Case("import", "gz_bomb", imp("{d}/e.json.gz"), write("e.json.gz", gzip.compress(b" " * (300 << 20))),
+                      slow=True, timeout_s=120))
+    # dataset make / eval from mesh scenes: the scene paths.
+    scenes = lambda p: ["dataset", "make", "--scenes", p, "--out", "{d}/o", "-q"]
+    cases += [Case("import", "scenes_" + name, scenes(path), setup) for name, path, setup in bad_paths(".glb")]
+    cases.append(Case("import", "scenes_empty_folder", scenes("{d}/empty"), lambda d: (d / "empty").mkdir()))
+    cases.append(Case("import", "eval_scenes_dev_zero", ["eval", "--scenes", "/dev/zero", "--out", "{d}/o", "-q"]))
+    return cases
+
+
 def output_cases():
     ep = "{fx}/ds/{epn}"
     cases = [
@@ -888,7 +953,7 @@ def main():
 
     cases = (control_cases() + npy_cases() + image_cases() + segment_cases() + path_cases(EPISODE, opts.quick)
              + numeric_cases() + yaml_cases() + set_cases() + map_cases() + episode_cases(opts.quick)
-             + mesh_cases(opts.quick) + output_cases() + eval_cases() + misc_cases())
+             + mesh_cases(opts.quick) + import_cases() + output_cases() + eval_cases() + misc_cases())
     if opts.quick:
         # Not the slow cases, and of the big families every second case: a few hundred in
         # all, a minute or two on two cores.

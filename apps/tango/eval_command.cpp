@@ -14,6 +14,7 @@
 #include "eval/evaluation.hpp"
 #include "eval/report.hpp"
 #include "eval/results_store.hpp"
+#include "scene_dataset_options.hpp"
 #include "sim/dataset_maker.hpp"
 
 namespace tango::app {
@@ -22,6 +23,7 @@ namespace {
 struct EvalOptions {
   std::string dataset, out, config_file;
   std::optional<int> generate;
+  SceneOptions scenes;  // --generate from mesh / HM3D scenes; --scenes-root also finds a dataset's scenes
   int episodes_per_house = 3;
   std::uint64_t seed = 0;
   std::vector<std::string> controllers, goal_sources, difficulties, goals, overrides;
@@ -32,7 +34,8 @@ struct EvalOptions {
 };
 
 void runEval(const EvalOptions& o) {
-  require(o.dataset.empty() != !o.generate.has_value(), "give exactly one of --dataset DIR or --generate N");
+  const bool generate = o.generate.has_value() || o.scenes.given();
+  require(o.dataset.empty() == generate, "give exactly one of --dataset DIR or --generate N / --scenes PATH...");
   std::vector<std::string> overrides;
   if (o.perception) overrides.push_back("perception_preset=" + *o.perception);
   overrides.insert(overrides.end(), o.overrides.begin(), o.overrides.end());
@@ -46,20 +49,25 @@ void runEval(const EvalOptions& o) {
   if (o.record) config.record_episodes = *o.record;
   if (o.success_distance) config.success_distance_m = *o.success_distance;
   if (o.no_pictures) config.pictures = false;
+  if (!generate) config.scenes_root = o.scenes.scenes_root;
   config.validate();
 
   std::filesystem::path dataset = o.dataset;
-  if (o.generate) {
+  if (generate) {
     // OUT is the results folder: claimed before OUT/dataset is made inside it.
     claimOutputDir(o.out, eval::kEvalKind);
     dataset = std::filesystem::path(o.out) / "dataset";
     sim::DatasetConfig dc;
-    dc.houses = *o.generate;
     dc.episodes_per_house = o.episodes_per_house;
     dc.seed = o.seed;
+    if (!o.scenes.given()) dc.houses = *o.generate;
+    else if (o.scenes.episodes_per_scene) dc.episodes_per_house = *o.scenes.episodes_per_scene;
     dc.validate();
     if (isOutputDir(dataset, sim::kDatasetKind)) {
-      sim::requireDatasetMadeWith(dataset, dc);  // resuming: the same dataset or none
+      // resuming: the same dataset or none
+      sim::requireDatasetMadeWith(dataset, dc, o.scenes.given() ? "scenes" : "houses");
+    } else if (o.scenes.given()) {
+      makeDatasetFromScenes(o.scenes, dc, dataset.string(), o.quiet, o.generate);
     } else {
       ProgressBar bar(static_cast<std::size_t>(dc.houses) * dc.episodes_per_house, "dataset", !o.quiet);
       sim::makeDataset(dataset, dc, [&] { bar.tick(); });
@@ -78,7 +86,9 @@ const CommandRegistrar kRegistrar("eval", [](CLI::App& app) {
   auto o = std::make_shared<EvalOptions>();
   auto* eval = app.add_subcommand("eval", "run the benchmark: success rate / SPL tables of the paper");
   eval->add_option("--dataset", o->dataset, "dataset folder (tango dataset make)");
-  eval->add_option("--generate", o->generate, "generate N houses into OUT/dataset instead")->check(CLI::Range(1, 10000));
+  eval->add_option("--generate", o->generate, "generate N houses (or use the first N --scenes) into OUT/dataset instead")
+      ->check(CLI::Range(1, 10000));
+  o->scenes.add(eval);
   eval->add_option("--episodes-per-house", o->episodes_per_house, "with --generate (default 3)");
   eval->add_option("--seed", o->seed, "with --generate: dataset seed (default 0)");
   eval->add_option("--controllers", o->controllers, "robohop,tango,tango-noswitch")->delimiter(',');

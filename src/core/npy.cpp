@@ -14,12 +14,6 @@ namespace {
 constexpr std::size_t kMaxHeaderBytes = 65536;  // numpy itself refuses headers over 10000 bytes
 constexpr long long kMaxDimension = (1 << 20) - 1;
 
-struct NpyHeader {
-  std::string descr;
-  bool fortran_order = false;
-  std::vector<long long> shape;
-};
-
 // The header is a Python dict literal, e.g. {'descr': '<f4', 'fortran_order': False,
 // 'shape': (240, 320), }. A hand-written scanner: linear in the header, no recursion, no
 // regex (std::regex recurses per character and overflows the stack on long runs).
@@ -156,9 +150,7 @@ const char* descrOf(int depth) {
 
 }  // namespace
 
-cv::Mat readNpy(const std::filesystem::path& path) {
-  const std::string p = path.string();
-  const std::string bytes = readFile(path, kMaxDataFileBytes);
+NpyHeader parseNpyHeader(const std::string& bytes, const std::string& p) {
   require(bytes.size() >= 10 && std::memcmp(bytes.data(), "\x93NUMPY", 6) == 0, "'{}': not an npy file (bad magic)",
           p);
   const int major = static_cast<unsigned char>(bytes[6]);
@@ -174,8 +166,16 @@ cv::Mat readNpy(const std::filesystem::path& path) {
   }
   require(header_len <= kMaxHeaderBytes, "'{}': npy header of {} bytes: expected at most {}", p, header_len,
           kMaxHeaderBytes);
-  require(offset + header_len <= bytes.size(), "'{}': truncated npy header", p);
-  const NpyHeader h = HeaderParser(bytes.substr(offset, header_len), p).parse();
+  require(header_len <= bytes.size() - offset, "'{}': truncated npy header", p);
+  NpyHeader h = HeaderParser(bytes.substr(offset, header_len), p).parse();
+  h.data_offset = offset + header_len;
+  return h;
+}
+
+cv::Mat readNpy(const std::filesystem::path& path) {
+  const std::string p = path.string();
+  const std::string bytes = readFile(path, kMaxDataFileBytes);
+  const NpyHeader h = parseNpyHeader(bytes, p);
   require(!h.fortran_order, "'{}': Fortran-ordered npy arrays are not supported; save with np.ascontiguousarray", p);
   require(h.shape.size() == 2 || h.shape.size() == 3, "'{}': npy shape has {} dimensions: expected (H, W) or (H, W, C)",
           p, h.shape.size());
@@ -186,7 +186,7 @@ cv::Mat readNpy(const std::filesystem::path& path) {
   // Sizes are checked against the file before anything is allocated.
   const std::uint64_t data_bytes = static_cast<std::uint64_t>(h.shape[0]) * static_cast<std::uint64_t>(h.shape[1]) *
                                    static_cast<std::uint64_t>(channels) * CV_ELEM_SIZE1(depth);
-  const std::size_t data_offset = offset + header_len;
+  const std::size_t data_offset = h.data_offset;
   require(bytes.size() - data_offset == data_bytes, "'{}': npy data has {} bytes, its header says {}{}", p,
           bytes.size() - data_offset, data_bytes, bytes.size() - data_offset < data_bytes ? " (truncated)" : "");
   cv::Mat out(static_cast<int>(h.shape[0]), static_cast<int>(h.shape[1]), CV_MAKETYPE(depth, channels));

@@ -9,6 +9,7 @@
 
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/json_reader.hpp"
 
 namespace tango::eval {
 namespace {
@@ -29,9 +30,7 @@ std::vector<EpisodeResult> parseLines(const std::string& text, const std::string
     const std::string line = text.substr(pos, nl - pos);
     if (!line.empty()) {
       try {
-        out.push_back(episodeResultFromJson(nlohmann::json::parse(line)));
-      } catch (const nlohmann::json::exception& e) {
-        fail("{}:{}: not a JSON result line: {}", origin, line_no, e.what());
+        out.push_back(episodeResultFromJson(parseJsonText(line, "not a JSON result line")));
       } catch (const Error& e) {
         fail("{}:{}: {}", origin, line_no, e.what());
       }

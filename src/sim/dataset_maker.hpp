@@ -22,10 +22,11 @@ namespace tango::sim {
 
 struct DatasetConfig {
   int houses = 36;                // houses in the dataset (paper: 36 HM3D val scenes)
-  int episodes_per_house = 3;     // episodes per house (paper: 3)
+  int episodes_per_house = 3;     // episodes per house or mesh scene (paper: 3)
   std::uint64_t seed = 0;         // dataset seed; house seeds derive from it
   int max_skipped_houses = 200;   // give up after this many unusable candidates
   HouseConfig house;
+  MeshImportOptions mesh_import;  // mesh and HM3D scenes (scene_dataset_maker.hpp)
   NavMeshConfig navmesh;
   RenderConfig render;
   EpisodeConfig episode;
@@ -33,10 +34,11 @@ struct DatasetConfig {
   template <class V>
   void visit(V&& v) {
     v("houses", houses, "houses in the dataset");
-    v("episodes_per_house", episodes_per_house, "episodes per house");
+    v("episodes_per_house", episodes_per_house, "episodes per house or mesh scene");
     v("seed", seed, "dataset seed (house seeds derive from it)");
     v("max_skipped_houses", max_skipped_houses, "unusable house candidates tolerated before giving up");
     v("house", house, "procedural house generator");
+    v("mesh_import", mesh_import, "mesh and HM3D scene import (tango dataset make --scenes)");
     v("navmesh", navmesh, "navigation mesh");
     v("render", render, "renderer");
     v("episode", episode, "episode generator");
@@ -56,15 +58,24 @@ DatasetIndex makeDataset(const std::filesystem::path& out, const DatasetConfig& 
 // tango::Error unless `out` can take a dataset: absent, an empty folder, or a dataset folder.
 void checkDatasetOutput(const std::filesystem::path& out);
 
-// tango::Error unless the dataset in `dir` was made with exactly `config` (houses, episodes
-// per house, seed and every generator setting), naming what differs: reusing a dataset
-// made with other settings would evaluate other episodes than asked for.
-void requireDatasetMadeWith(const std::filesystem::path& dir, const DatasetConfig& config);
+// tango::Error unless the dataset in `dir` was made by the maker of `kind` ("houses",
+// "scenes") with exactly `config` (houses, episodes per house or scene, seed and every
+// generator setting), naming what differs: reusing a dataset made with other settings
+// would evaluate other episodes than asked for. (Which scene files a "scenes" dataset
+// was made from is not compared: their names are in its index.)
+void requireDatasetMadeWith(const std::filesystem::path& dir, const DatasetConfig& config, const std::string& kind);
 
 // All episodes of one house candidate, saved under `dir` (one folder each); returns their
 // folder names. tango::Error if the house is unusable (nothing is left under `dir` then).
 std::vector<std::string> makeHouseEpisodes(const std::filesystem::path& dir, std::uint64_t house_seed,
                                            const std::string& label, const DatasetConfig& config,
+                                           const DatasetProgress& progress = {});
+
+// `config.episodes_per_house` episodes in a loaded scene (`ref` names it and is stored in
+// each), teach images and alt goals included, saved under `dir`; their folder names.
+// tango::Error if the scene cannot host them (nothing is left under `dir` then).
+std::vector<std::string> makeSceneEpisodes(const std::filesystem::path& dir, const Scene& scene, const SceneRef& ref,
+                                           const std::string& label, std::uint64_t seed, const DatasetConfig& config,
                                            const DatasetProgress& progress = {});
 
 }  // namespace tango::sim

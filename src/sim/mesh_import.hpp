@@ -16,6 +16,9 @@
 // image (col = u * W, row = v * H). Every other part is Kind::kVertexColor: the
 // file's vertex colours where the mesh has them, else its material's diffuse colour
 // written to its vertices; texture.base holds the instance's first material colour.
+// When an instance's parts use different images (or some none), Scene::triangle_texture
+// names each triangle's image. Basis Universal textures (HM3D's *.basis.glb) are an
+// error naming HM3D's plain-glb release.
 //
 // Geometry: node transforms applied, then the up-axis conversion, then unit_scale,
 // so vertices are world metres with y up. The result passes Scene::validate() and has
@@ -46,6 +49,8 @@ struct MeshImportOptions {
   double timeout_s = 0.0;               // the parser (a child process) is stopped after this long,
                                         // seconds; 0 = from the file size (parserTimeout)
   int max_memory_mb = 4096;             // memory the parser may add to what it inherits, MiB
+  double semantic_max_distance_m = 0.1; // HM3D: render triangles farther than this from the semantic
+                                        // mesh get the 'unknown' instance
   void validate() const;                // throws tango::Error naming the bad field
   // Seconds the parser may run on a file of `file_bytes`: timeout_s, or when it is 0,
   // 5 s + 1 s per MiB (a few seconds for a small file, minutes for a 100 MB scene).
@@ -59,6 +64,8 @@ struct MeshImportOptions {
     v("category_file", category_file, "JSON side file name -> category; empty = <file>.categories.json if present");
     v("timeout_s", timeout_s, "seconds before the mesh parser is stopped (corrupt files can make it loop); 0 = 5 s + 1 s per MiB");
     v("max_memory_mb", max_memory_mb, "memory the mesh parser may use, MiB (corrupt files can make it grow)");
+    v("semantic_max_distance_m", semantic_max_distance_m,
+      "HM3D: largest distance from a render triangle to the semantic mesh that takes its instance, metres");
   }
 };
 

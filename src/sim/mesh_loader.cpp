@@ -15,6 +15,7 @@
 
 #include "core/error.hpp"
 #include "core/image_io.hpp"
+#include "sim/gltf_probe.hpp"
 #include "sim/isolated_call.hpp"
 
 namespace tango::sim::detail {
@@ -22,12 +23,6 @@ namespace fs = std::filesystem;
 namespace {
 
 std::uint8_t toByte(float c) { return static_cast<std::uint8_t>(std::lround(std::clamp(c, 0.0f, 1.0f) * 255.0f)); }
-
-std::string lowercaseExtension(const fs::path& file) {
-  std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
 
 // Any image (gray, BGR, BGRA, 16-bit) as CV_8UC3 RGB.
 cv::Mat toRgb8(const cv::Mat& bgr_any) {
@@ -308,6 +303,13 @@ RawMesh parseWithAssimp(const fs::path& file, const MeshImportOptions& options) 
 
 }  // namespace
 
+std::string lowercase(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+std::string lowercaseExtension(const fs::path& file) { return lowercase(file.extension().string()); }
+
 LoadedMesh loadMeshFile(const fs::path& file, const MeshImportOptions& options) {
   options.validate();
   require(fs::exists(file), "mesh file '{}' does not exist", file.string());
@@ -317,6 +319,7 @@ LoadedMesh loadMeshFile(const fs::path& file, const MeshImportOptions& options) 
   if (std::find(exts.begin(), exts.end(), ext) == exts.end())
     fail("mesh file '{}': extension '{}' is not supported (expected one of {})", file.string(), ext,
          fmt::join(exts, ", "));
+  checkGltfTextures(file);
 
   // assimp runs in a child process: on some corrupt files it loops forever or aborts.
   IsolationLimits limits;

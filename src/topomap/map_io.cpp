@@ -148,13 +148,7 @@ std::string readListed(const JsonReader& r, const fs::path& dir, const json& fil
   return bytes;
 }
 
-json parseJson(const std::string& bytes, const std::string& what) {
-  try {
-    return json::parse(bytes);
-  } catch (const json::exception& e) {
-    fail("'{}' is not valid JSON: {}", what, e.what());
-  }
-}
+json parseJson(const std::string& bytes, const std::string& what) { return parseJsonText(bytes, "'" + what + "'"); }
 
 float finiteFloat(const JsonReader& r, const json& v, const std::string& path) {
   const double d = r.numberValue(v, path);

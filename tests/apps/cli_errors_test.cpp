@@ -66,7 +66,7 @@ TEST(CliErrors, EvalGenerateRefusesADatasetOfOtherSettings) {
                             "--difficulty easy --no-pictures --out " + (dir / "out").string();
   const test::CommandRun made = test::runTango("eval --generate 1 --seed 3" + small);
   ASSERT_EQ(made.exit_code, 0) << made.output;
-  expectUserError("eval --generate 2 --seed 3" + small, "was made with other settings (houses 1, episodes per house 1, seed 3)");
+  expectUserError("eval --generate 2 --seed 3" + small, "was made with other settings (houses 1, episodes per scene 1, seed 3)");
   expectUserError("eval --generate 1 --seed 4" + small, "seed 4");
   EXPECT_EQ(test::runTango("eval --generate 1 --seed 3" + small).exit_code, 0);  // same settings: resumed
 }

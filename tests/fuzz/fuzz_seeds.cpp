@@ -4,6 +4,8 @@
 // Usage: fuzz_seeds OUT SOURCE_DIR
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
@@ -14,6 +16,7 @@
 #include "fuzz_util.hpp"
 #include "sim/dataset.hpp"
 #include "sim/mesh_fixtures.hpp"
+#include "sim/reference_fixtures.hpp"
 #include "topomap/map_io.hpp"
 #include "topomap/synthetic_teach_run.hpp"
 #include "topomap/teach_run.hpp"
@@ -158,6 +161,24 @@ void meshSeeds(const fs::path& out, const fs::path& source, const fs::path& scra
     writeFile(out / e.path().filename(), std::string(1, '\x02') + readAll(e.path()));
 }
 
+// Byte 0 = reference agent_states.npy, 1 = habitat-lab episode JSON (episode_import_fuzz).
+void episodeImportSeeds(const fs::path& out) {
+  const double s = std::sqrt(0.5);
+  writeFile(out / "agent_states.npy",
+            std::string(1, '\0') + tango::test::agentStatesNpy({{1, 0.1f, 2}, {1, 0.1f, 2}, {1.5f, 0.1f, 2}},
+                                                               {{1, 0, 0, 0}, {s, 0, s, 0}, {s, 0, s, 0}}));
+  writeFile(out / "habitat.json", std::string(1, '\1') + R"({"episodes": [
+    {"episode_id": 7, "scene_id": "hm3d/val/00800-TEEsavR23oF/TEEsavR23oF.basis.glb", "start_position": [1, 0.1, 2],
+     "start_rotation": [0, 0.7071, 0, 0.7071], "goals": [{"position": [3, 0.1, 4], "object_id": "12",
+     "view_points": [{"agent_state": {"position": [3, 0.1, 3]}}]}]},
+    {"episode_id": "12", "scene_id": "TEEsavR23oF.glb", "start_position": [0, 0, 0], "start_rotation": [0, 0, 0, 1],
+     "goal_object_id": "42", "object_category": "chair"},
+    {"episode_id": 3, "scene_id": "TEEsavR23oF.glb", "start_position": [0, 0, 0], "start_rotation": [0, 0, 0, 1],
+     "object_category": "bed"}],
+  "goals": {"TEEsavR23oF.glb_42": {"position": [5, 0.5, 5], "object_id": 42}},
+  "goals_by_category": {"TEEsavR23oF.glb_bed": [{"position": [9, 0.4, 9], "object_id": "7"}]}})");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -167,7 +188,8 @@ int main(int argc, char** argv) {
   }
   const fs::path out = argv[1], source = argv[2];
   const fs::path scratch = tango::fuzz::scratchDir();
-  for (const char* h : {"npy", "image", "map", "episode", "config", "hm3d_semantic", "segments_text", "mesh"})
+  for (const char* h : {"npy", "image", "map", "episode", "config", "hm3d_semantic", "segments_text", "mesh",
+                        "episode_import"})
     fs::create_directories(out / h);
   npySeeds(out / "npy");
   imageSeeds(out / "image");
@@ -176,6 +198,7 @@ int main(int argc, char** argv) {
   configSeeds(out / "config", source);
   textSeeds(out / "hm3d_semantic", out / "segments_text");
   meshSeeds(out / "mesh", source, scratch);
+  episodeImportSeeds(out / "episode_import");
   std::printf("seed corpora written to %s\n", out.c_str());
   return 0;
 }

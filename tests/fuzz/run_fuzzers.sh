@@ -17,7 +17,7 @@ seconds=$2
 shift 2
 source_dir=$(cd "$(dirname "$0")/../.." && pwd)
 harnesses=("$@")
-[ ${#harnesses[@]} -eq 0 ] && harnesses=(npy image map episode config hm3d_semantic segments_text mesh)
+[ ${#harnesses[@]} -eq 0 ] && harnesses=(npy image map episode config hm3d_semantic segments_text mesh episode_import)
 
 work="$build/fuzz"
 mkdir -p "$work"
