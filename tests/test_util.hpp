@@ -16,21 +16,27 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/hash.hpp"
 
 namespace tango::test {
 
-// A fresh, empty folder for the current test: <tmp>/tango_tests/<suite>.<test>/<name>.
+// <tmp>/tango_tests/<hash of the build folder>: the suites of two builds running at once
+// (two checkouts, or the sanitizer build beside the normal one) never share a folder.
+inline std::filesystem::path testRoot() {
+  return std::filesystem::temp_directory_path() / "tango_tests" / fmt::format("{:016x}", fnv1a64(TANGO_BINARY_DIR));
+}
+
+// A fresh, empty folder for the current test: testRoot()/<suite>.<test>/<name>.
 inline std::filesystem::path tempDir(const std::string& name) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::filesystem::path p = std::filesystem::temp_directory_path() / "tango_tests" /
-                            (std::string(info->test_suite_name()) + "." + info->name()) / name;
+  std::filesystem::path p = testRoot() / (std::string(info->test_suite_name()) + "." + info->name()) / name;
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
   return p;
 }
 
 // A fresh folder for fixtures shared by the tests of one process (CTest runs tests in
-// parallel, one process each): <tmp>/tango_tests/<name>-<pid>, removed when the process exits.
+// parallel, one process each): testRoot()/<name>-<pid>, removed when the process exits.
 inline const std::filesystem::path& processFixtureDir(const std::string& name) {
   struct Owned {
     std::filesystem::path path;
@@ -42,7 +48,7 @@ inline const std::filesystem::path& processFixtureDir(const std::string& name) {
   static std::map<std::string, Owned> dirs;  // destroyed at exit, after the tests
   Owned& d = dirs[name];
   if (d.path.empty()) {
-    d.path = std::filesystem::temp_directory_path() / "tango_tests" / (name + "-" + std::to_string(::getpid()));
+    d.path = testRoot() / (name + "-" + std::to_string(::getpid()));
     std::filesystem::remove_all(d.path);
     std::filesystem::create_directories(d.path);
   }

@@ -32,3 +32,12 @@ def tango_exe():
     if not pathlib.Path(exe).exists():
         pytest.skip(f"tango CLI not built at {exe}")
     return exe
+
+
+def cli_env():
+    """The environment for running the CLI: this interpreter's, less the ASan runtime that
+    `make check-sanitize` preloads into it (the sanitized CLI carries its own, and two
+    runtimes in one process abort)."""
+    env = dict(os.environ)
+    env.pop("LD_PRELOAD", None)
+    return env

@@ -9,6 +9,8 @@ import pytest
 import tango
 from tango import control, perception, sim, topomap
 
+from conftest import cli_env
+
 
 @pytest.fixture(scope="module")
 def step_inputs(world):
@@ -30,7 +32,7 @@ def cli_step(exe, tmp_path, depth, trav, goal, *flags):
         tango.write_npy(paths[name], array)
     cmd = [exe, "control", "step", "--json", "--hfov", "120"] + [
         a for name, p in paths.items() for a in (f"--{name}", str(p))] + list(flags)
-    return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+    return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True, env=cli_env()).stdout)
 
 
 @pytest.mark.parametrize("flags", [(), ("--reference-compat",), ("--no-switch",)])

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
@@ -131,17 +132,36 @@ void emitYaml(const FieldList& fields, YAML::Emitter& out) {
 
 namespace {
 
+// Ignores every event: only used to count documents.
+struct DocumentCounter : YAML::EventHandler {
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
 // The one YAML document of `text` (a null node for none); a second document ("---") is
-// an error, not silently ignored.
+// an error, not silently ignored. Not YAML::LoadAll: on a stray ',', ']' or '}' yaml-cpp
+// 0.7 reports a new empty document forever (and grows until memory runs out), so the
+// documents are counted here up to two.
 YAML::Node loadOneDocument(const std::string& text, const std::string& origin, const char* what) {
-  std::vector<YAML::Node> docs;
   try {
-    docs = YAML::LoadAll(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentCounter counter;
+    const bool first = parser.HandleNextDocument(counter);
+    require(!first || !parser.HandleNextDocument(counter),
+            "{}: {} holds more than one YAML document (a '---', or a stray ',', ']' or '}}'): expected one", origin,
+            what);
+    return first ? YAML::Load(text) : YAML::Node();
   } catch (const YAML::Exception& e) {
     fail("{}: {} is not valid YAML: {}", origin, what, e.what());
   }
-  require(docs.size() <= 1, "{}: {} holds {} YAML documents: expected one", origin, what, docs.size());
-  return docs.empty() ? YAML::Node() : docs.front();
 }
 
 }  // namespace

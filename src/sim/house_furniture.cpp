@@ -127,7 +127,11 @@ class Furnisher {
     const double x_lo = inner_.x0 + kWallClearance, x_hi = inner_.x1 - kWallClearance - ex;
     const double z_lo = inner_.z0 + kWallClearance, z_hi = inner_.z1 - kWallClearance - ez;
     if (x_hi < x_lo || z_hi < z_lo) return std::nullopt;
-    return Frame{footprintOf(rng_.uniform(x_lo, x_hi), rng_.uniform(z_lo, z_hi), s.w, s.d, facing), facing};
+    // Drawn in sequence: as two arguments of one call the order was the compiler's (GCC
+    // drew z first, Clang x), so the same seed made other houses. GCC's order is kept.
+    const double z = rng_.uniform(z_lo, z_hi);
+    const double x = rng_.uniform(x_lo, x_hi);
+    return Frame{footprintOf(x, z, s.w, s.d, facing), facing};
   }
 
   // Footprint checks; `group` >= 0 lets it touch members of that group.

@@ -118,6 +118,17 @@ TEST(Config, NonScalarValuesAndKeysAreTangoErrors) {
     EXPECT_THROW(applyOverrides(c, {o}), Error) << o;
 }
 
+// Before: YAML::LoadAll on a stray ',', ']' or '}' (the first input was found by the
+// config fuzzer) reported empty documents forever and grew until memory ran out.
+TEST(Config, StrayFlowTokensAndSecondDocumentsAreErrorsNotHangs) {
+  Outer c;
+  for (const char* text : {", 2]\ntaa: 1}}\b", ",\n", "steps: 3\n]\n", "}\n", "steps: 3\n---\nsteps: 4\n"})
+    EXPECT_THROW(loadYamlText(c, text), Error) << text;
+  EXPECT_NO_THROW(loadYamlText(c, ""));  // no document: nothing changes
+  EXPECT_NO_THROW(loadYamlText(c, "---\nsteps: 3\n...\n"));  // one document with its markers
+  EXPECT_EQ(c.steps, 3);
+}
+
 TEST(Config, EveryFieldSurvivesYamlRoundTrip) {
   Outer a;
   a.steps = 7;

@@ -160,6 +160,18 @@ TEST(HouseGenerator, SameSeedGivesTheSameSceneBitForBit) {
   EXPECT_EQ(a.fingerprint(), b.fingerprint());
 }
 
+// The same seed makes the same house whichever compiler built tango. Before: two random
+// draws were arguments of one call, whose evaluation order is the compiler's, so a Clang
+// build (make check-sanitize) made other houses than GCC's. The fingerprints are those
+// `tango dataset make --houses 2` (seed 0) recorded for its two houses with the GCC build:
+// datasets store them, so they must not change.
+TEST(HouseGenerator, SameSeedGivesTheSameHouseWhateverTheCompiler) {
+  const std::map<std::uint64_t, std::string> expected{{12035550249420947055ull, "b30015f04f258048"},
+                                                      {627405149472732430ull, "edb9957b3e31c125"}};
+  for (const auto& [seed, fingerprint] : expected)
+    EXPECT_EQ(fmt::format("{:016x}", generateHouse(seed).fingerprint()), fingerprint) << "seed " << seed;
+}
+
 TEST(HouseGenerator, FingerprintSeesGeometryIdsAndAppearance) {
   const Scene a = generateHouse(7);
   Scene moved = a, relabelled = a, recoloured = a;
