@@ -135,6 +135,7 @@ void configSeeds(const fs::path& out, const fs::path& source) {
   writeFile(out / "paper", readAll(source / "configs/tango.yaml"));
   writeFile(out / "newline_injection", "max_steps: 100\n" + sep + "max_steps=1\nthreads: 5");
   writeFile(out / "list_for_scalar", "max_steps: [1, 2]\ntango: {kp: {a: 1}}\n");
+  writeFile(out / "stray_flow_end", ", 2]\ntaa: 1}}\b");  // yaml-cpp's LoadAll looped on it
 }
 
 void textSeeds(const fs::path& hm3d, const fs::path& segments) {
