@@ -31,6 +31,7 @@ import io
 import json
 import os
 import pathlib
+import re
 import resource
 import shutil
 import signal
@@ -857,6 +858,24 @@ def control_cases():
 
 # ---------------------------------------------------------------------------- running
 
+def without_child_reports(stderr: str, pid: int) -> str:
+    """stderr less the AddressSanitizer reports of other processes than tango itself: under
+    make check-sanitize, the mesh parser child (a fork) that reaches its memory limit dies
+    with an ASan out-of-memory report, which tango turns into a clean error. A report runs
+    from '==<pid>==ERROR: AddressSanitizer' to its 'SUMMARY: AddressSanitizer' line."""
+    out, in_child_report = [], False
+    for line in stderr.splitlines(keepends=True):
+        m = re.match(r"==(\d+)==", line)
+        other = m is not None and int(m.group(1)) != pid
+        if other and "ERROR: AddressSanitizer" in line:
+            in_child_report = True
+        if not (in_child_report or other):
+            out.append(line)
+        if in_child_report and line.startswith("SUMMARY: AddressSanitizer"):
+            in_child_report = False
+    return "".join(out)
+
+
 def classify(case: Case, rc, stderr: str, timed_out: bool, damage: Optional[str]):
     if timed_out:
         return "hang", "no answer within the time limit"
@@ -916,7 +935,7 @@ def run_case(tango, case: Case, case_dir: pathlib.Path, memory_mb: int) -> Outco
     seconds = time.monotonic() - t0
     stderr = err.decode("utf-8", "replace")
     damage = (case.check(case_dir) if case.check else None) or leftovers(case_dir) or escaped(case_dir)
-    klass, detail = classify(case, p.returncode, stderr, timed_out, damage)
+    klass, detail = classify(case, p.returncode, without_child_reports(stderr, p.pid), timed_out, damage)
     return Outcome(case, klass, p.returncode, seconds, detail)
 
 
