@@ -882,7 +882,10 @@ def classify(case: Case, rc, stderr: str, timed_out: bool, damage: Optional[str]
     if rc is not None and rc < 0:
         return "crash", f"signal {-rc}"
     markers = ("AddressSanitizer", "runtime error:", "terminate called", "Segmentation fault", "internal error")
-    if any(m in stderr for m in markers) or rc not in (0, 1):
+    # Not in tango's own error line: "the parser crashed (signal 11: Segmentation fault)"
+    # is the isolated mesh parser child crashing, reported cleanly.
+    others = "\n".join(l for l in stderr.splitlines() if not l.startswith("tango: error:"))
+    if any(m in others for m in markers) or rc not in (0, 1):
         return "crash", f"exit {rc}"
     if "out of memory" in stderr:
         return "unbounded", "out of memory"
