@@ -15,6 +15,8 @@ option(TANGO_BUILD_PYTHON "Build the pybind11 module" ON)
 # OFF: the robot build. core, perception, topomap, control and nav, the CLI commands that
 # need no simulator, Python and their tests, without Recast/Detour, assimp or the renderer.
 option(TANGO_WITH_SIM "Build the simulator, the benchmark (eval) and their commands" ON)
+option(TANGO_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer (clang; make check-sanitize)" OFF)
+option(TANGO_BUILD_FUZZERS "Build the libFuzzer harnesses of tests/fuzz (clang; make fuzz)" OFF)
 
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d ximgproc dnn videoio calib3d)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -37,8 +39,11 @@ if(TANGO_WITH_SIM)
   include(cmake/Recast.cmake)
 endif()
 
-# -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC PR 105329).
-add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-restrict)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)  # GCC 12 false positive on std::string concatenation (GCC PR 105329)
+endif()
+include(cmake/Sanitize.cmake)
 
 include(cmake/TangoStage.cmake)
 add_subdirectory(src)
@@ -49,6 +54,9 @@ if(TANGO_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+if(TANGO_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 if(TANGO_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -9,6 +9,7 @@
 
 #include "command_registry.hpp"
 #include "core/error.hpp"
+#include "core/output_dir.hpp"
 #include "core/progress.hpp"
 #include "eval/evaluation.hpp"
 #include "eval/report.hpp"
@@ -54,18 +55,21 @@ void runEval(const EvalOptions& o) {
 
   std::filesystem::path dataset = o.dataset;
   if (generate) {
+    // OUT is the results folder: claimed before OUT/dataset is made inside it.
+    claimOutputDir(o.out, eval::kEvalKind);
     dataset = std::filesystem::path(o.out) / "dataset";
-    if (!std::filesystem::exists(dataset / "dataset.json") && o.scenes.given()) {
-      sim::DatasetConfig dc;
-      dc.episodes_per_house = o.episodes_per_house;
-      dc.seed = o.seed;
+    sim::DatasetConfig dc;
+    dc.episodes_per_house = o.episodes_per_house;
+    dc.seed = o.seed;
+    if (!o.scenes.given()) dc.houses = *o.generate;
+    else if (o.scenes.episodes_per_scene) dc.episodes_per_house = *o.scenes.episodes_per_scene;
+    dc.validate();
+    if (isOutputDir(dataset, sim::kDatasetKind)) {
+      // resuming: the same dataset or none
+      sim::requireDatasetMadeWith(dataset, dc, o.scenes.given() ? "scenes" : "houses");
+    } else if (o.scenes.given()) {
       makeDatasetFromScenes(o.scenes, dc, dataset.string(), o.quiet, o.generate);
-    } else if (!std::filesystem::exists(dataset / "dataset.json")) {
-      sim::DatasetConfig dc;
-      dc.houses = *o.generate;
-      dc.episodes_per_house = o.episodes_per_house;
-      dc.seed = o.seed;
-      dc.validate();
+    } else {
       ProgressBar bar(static_cast<std::size_t>(dc.houses) * dc.episodes_per_house, "dataset", !o.quiet);
       sim::makeDataset(dataset, dc, [&] { bar.tick(); });
     }

@@ -7,6 +7,7 @@
 #include "command_registry.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/output_dir.hpp"
 #include "core/progress.hpp"
 #include "teach_source.hpp"
 #include "topomap/image_folder.hpp"
@@ -47,6 +48,7 @@ topomap::TeachRun loadRun(const BuildArgs& a) {
 }
 
 void runBuild(const BuildArgs& a) {
+  requireReplaceable(a.out, topomap::kMapMagic);  // before the work, not after it
   const topomap::TeachRun run = loadRun(a);
   // Simulator episodes default to gt perception, one's own images to the weight-free back-ends.
   topomap::MapSettings settings =

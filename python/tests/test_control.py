@@ -11,6 +11,8 @@ from tango import control, perception, topomap
 
 sim = getattr(tango, "sim", None)  # None in a robot build
 
+from conftest import cli_env
+
 
 @pytest.fixture(scope="module")
 def step_inputs(world):
@@ -32,7 +34,7 @@ def cli_step(exe, tmp_path, depth, trav, goal, *flags):
         tango.write_npy(paths[name], array)
     cmd = [exe, "control", "step", "--json", "--hfov", "120"] + [
         a for name, p in paths.items() for a in (f"--{name}", str(p))] + list(flags)
-    return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+    return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True, env=cli_env()).stdout)
 
 
 @pytest.mark.parametrize("flags", [(), ("--reference-compat",), ("--no-switch",)])

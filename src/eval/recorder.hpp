@@ -17,6 +17,8 @@ using nav::colorizeGoalMask;
 using nav::composeStepPanel;
 using nav::StepPanelInputs;
 
+inline constexpr const char* kRecordingKind = "tango-recording";  // marker of a recording folder
+
 class EpisodeRecorder {
  public:
   // Frames go to <dir>/frames/NNNN.png and <dir>/episode.mp4 at `fps`.

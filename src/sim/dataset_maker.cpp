@@ -8,6 +8,8 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/json_reader.hpp"
+#include "core/output_dir.hpp"
 #include "sim/episode_generator.hpp"
 #include "sim/json_fields.hpp"
 
@@ -61,18 +63,24 @@ std::vector<std::string> makeSceneEpisodes(const fs::path& dir, const Scene& sce
   return names;
 }
 
-void checkDatasetOutput(const fs::path& out) {
-  if (!fs::exists(out)) return;
-  require(fs::is_directory(out), "dataset output '{}' is a file: expected a new or empty folder", out.string());
-  require(fs::is_empty(out) || fs::is_regular_file(out / "dataset.json"),
-          "dataset output '{}' is a non-empty folder without dataset.json: expected a new, empty or dataset folder",
-          out.string());
+void checkDatasetOutput(const fs::path& out) { requireReplaceable(out, kDatasetKind); }
+
+void requireDatasetMadeWith(const fs::path& dir, const DatasetConfig& config, const std::string& kind) {
+  const DatasetIndex index = loadDatasetIndex(dir);
+  if (index.kind == kind && parseJsonText(index.config_json, "dataset.json config") == configToJson(config)) return;
+  const bool same_summary = index.kind == kind && index.episodes_per_scene == config.episodes_per_house &&
+                            index.seed == config.seed && (kind != "houses" || index.houses == config.houses);
+  fail("dataset '{}' was made with other settings ({}{}, episodes per scene {}, seed {}{}): expected {}{}, episodes per "
+       "scene {}, seed {}; use another output folder or remove it",
+       dir.string(), index.kind, index.kind == "houses" ? fmt::format(" {}", index.houses) : "", index.episodes_per_scene,
+       index.seed, same_summary ? ", other generator settings" : "", kind,
+       kind == "houses" ? fmt::format(" {}", config.houses) : "", config.episodes_per_house, config.seed);
 }
 
 DatasetIndex makeDataset(const fs::path& out, const DatasetConfig& config, const DatasetProgress& progress) {
   config.validate();
   checkDatasetOutput(out);
-  AtomicDir tmp(out);
+  AtomicDir tmp(out, kDatasetKind);
   DatasetIndex index;
   index.seed = config.seed;
   index.houses = config.houses;

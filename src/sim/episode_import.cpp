@@ -170,7 +170,7 @@ DatasetIndex importEpisodes(const fs::path& out, const std::string& kind, const 
                                                       fmt::join(names, ", "))});
   }
 
-  AtomicDir tmp(out);
+  AtomicDir tmp(out, kDatasetKind);
   std::vector<std::vector<std::string>> made(found.size());
   std::vector<std::vector<DatasetSkip>> skipped(found.size());
   std::vector<std::string> scene_errors(found.size());

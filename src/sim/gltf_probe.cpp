@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/file_io.hpp"
 #include "sim/mesh_loader.hpp"
 
 namespace tango::sim::detail {
@@ -18,11 +19,8 @@ constexpr std::size_t kMaxJsonBytes = std::size_t{256} << 20;  // larger JSON: l
 
 // The JSON text of a .gltf file, or the JSON chunk of a .glb; "" if unreadable (assimp reports that).
 std::string gltfJson(const fs::path& file, bool binary) {
+  if (!binary) return readFile(file, kMaxJsonBytes);  // bounded; a folder or device is an error
   std::ifstream in(file, std::ios::binary);
-  if (!binary) {
-    if (fs::file_size(file) > kMaxJsonBytes) return {};
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  }
   // GLB: "glTF", version, length, then chunk 0 = (length, "JSON", bytes).
   std::array<char, 20> head{};
   if (!in.read(head.data(), head.size()) || std::memcmp(head.data(), "glTF", 4) != 0 ||

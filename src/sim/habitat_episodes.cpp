@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 namespace {
 
-constexpr std::size_t kMaxJsonBytes = std::size_t{1} << 30;  // decompressed episode file
+constexpr std::size_t kMaxJsonBytes = std::size_t{256} << 20;  // decompressed episode file (a gzip bomb stops here)
 
 // The file's bytes, gunzipped when it starts with the gzip magic.
 std::string readMaybeGzip(const fs::path& file) {
@@ -52,8 +52,11 @@ HabitatGoal goalFrom(const JsonReader& r, const json& g, const std::string& key)
     if (id.is_number_unsigned() || id.is_number_integer())
       goal.object_id = r.uint32(g, "object_id", key + ".object_id");
     else if (id.is_string() && !id.get<std::string>().empty() &&
-             id.get<std::string>().find_first_not_of("0123456789") == std::string::npos)
-      goal.object_id = static_cast<std::uint32_t>(std::stoul(id.get<std::string>()));
+             id.get<std::string>().find_first_not_of("0123456789") == std::string::npos) {
+      const std::string& text = id.get_ref<const std::string&>();  // stoull would throw past 2^64
+      require(text.size() <= 10, "{}: '{}.object_id' = \"{}\": expected < 2^32", r.origin, key, text.substr(0, 40));
+      goal.object_id = r.uint32Value(json(std::stoull(text)), key + ".object_id");
+    }
   }
   if (g.contains("view_points")) {
     const json& vps = r.array(g, "view_points", key + ".view_points");
@@ -69,12 +72,7 @@ HabitatGoal goalFrom(const JsonReader& r, const json& g, const std::string& key)
 }  // namespace
 
 std::vector<HabitatEpisode> readHabitatEpisodes(const fs::path& file) {
-  json doc;
-  try {
-    doc = json::parse(readMaybeGzip(file));
-  } catch (const json::exception& e) {
-    fail("habitat episode file '{}' is not valid JSON: {}", file.string(), e.what());
-  }
+  const json doc = parseJsonText(readMaybeGzip(file), fmt::format("habitat episode file '{}'", file.string()));
   const JsonReader r{file.string()};
   const json& episodes = r.array(doc, "episodes", "episodes");
   require(!episodes.empty(), "habitat episode file '{}' lists no episodes", file.string());

@@ -34,7 +34,7 @@ DatasetIndex makeSceneDataset(const fs::path& out, const std::vector<SceneFiles>
               "scene '{}': file '{}' lies outside the scenes root '{}': expected a root above every scene file",
               files.name, *p, scenes_root.string());
   }
-  AtomicDir tmp(out);
+  AtomicDir tmp(out, kDatasetKind);
   DatasetIndex index;
   index.kind = "scenes";
   index.seed = config.seed;

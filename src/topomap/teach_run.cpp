@@ -9,6 +9,7 @@
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "core/frame_folder.hpp"
+#include "core/json_reader.hpp"
 #include "core/npy.hpp"
 #include "perception/segment_matcher.hpp"
 #include "perception/segmenter.hpp"
@@ -36,18 +37,15 @@ TeachRun loadTeachRun(const fs::path& dir) {
           "'{}' is a benchmark episode folder: it is read by the simulator build of tango (eval::loadTeachFolder)",
           dir.string());
   if (fs::exists(ep)) {
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(readTextFile(ep.string()));
-      require(j.is_object(), "expected a JSON object");
-      if (j.contains("camera")) applyJson(fieldsOf(run.camera), j.at("camera"), ep.string() + " camera");
-      if (j.contains("goal_instance_id") && !j.at("goal_instance_id").is_null())
-        run.goal_instance_id = j.at("goal_instance_id").get<std::uint32_t>();
-    } catch (const nlohmann::json::exception& e) {
-      fail("'{}': {}", ep.string(), e.what());
-    } catch (const Error& e) {
-      fail("'{}': {}", ep.string(), e.what());
-    }
+    const nlohmann::json j = parseJsonText(readTextFile(ep.string()), ep.string());
+    require(j.is_object(), "'{}': expected a JSON object", ep.string());
+    // Any other "format" is a file tango does not know: refuse it rather than guess.
+    require(!j.contains("format"), "'{}': unknown format {} (a benchmark episode's is \"tango-episode\")",
+            ep.string(), j.contains("format") ? j.at("format").dump() : "");
+    const JsonReader r{ep.string()};
+    if (j.contains("camera")) r.config(j, "camera", "camera", run.camera);
+    if (j.contains("goal_instance_id") && !j.at("goal_instance_id").is_null())
+      run.goal_instance_id = r.uint32(j, "goal_instance_id", "goal_instance_id");
   }
   run.camera.validate();
   for (int i = 0;; ++i) {

@@ -78,6 +78,15 @@ TEST(HabitatEpisodes, RejectsBadFiles) {
             std::string::npos);
   EXPECT_NE(errorFor(R"({"episodes": [)" + base + R"("start_rotation": [0, 0, 0, 3], "goals": []}]})").find("norm"),
             std::string::npos);
+  // A numeric-string object id past 2^64 made std::stoull throw std::out_of_range (an
+  // internal error, exit 70); past 2^32 it must not wrap.
+  const std::string goal_of = R"("start_rotation": [0, 0, 0, 1], "goals": [{"position": [0, 0, 0], "object_id": ")";
+  EXPECT_NE(errorFor(R"({"episodes": [)" + base + goal_of + std::string(30, '9') + R"("}]}]})").find("expected < 2^32"),
+            std::string::npos);
+  EXPECT_NE(errorFor(R"({"episodes": [)" + base + goal_of + "4294967296" + R"("}]}]})").find("expected < 2^32"),
+            std::string::npos);
+  // Nesting deeper than kMaxJsonDepth is refused before anything recurses over it.
+  EXPECT_NE(errorFor(std::string(100000, '[') + std::string(100000, ']')).find("nested deeper"), std::string::npos);
   test::writeBytes(dir / "trunc.json.gz", std::string("\x1f\x8b\x08\x00\x00\x00\x00\x00\x00\x03garbage", 18));
   EXPECT_NE(test::errorMessage([&] { readHabitatEpisodes(dir / "trunc.json.gz"); }).find("trunc.json.gz"), std::string::npos);
 }
