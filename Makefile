@@ -8,6 +8,7 @@ DEMO_OUT ?= demo_out
 SANITIZE_BUILD ?= build-sanitize
 SANITIZE_TESTS ?=       # `make check-sanitize SANITIZE_TESTS=regex`: only those CTest tests
 SANITIZE_EXCLUDE ?=     # `make check-sanitize SANITIZE_EXCLUDE=regex`: all but those
+SANITIZE_LABELS ?=      # `make check-sanitize SANITIZE_LABELS='core|nav'`: those suites (labels: stage names, cli)
 FUZZ_SECONDS ?= 60      # per harness
 # Every sanitizer report is fatal; leaks are reported at exit (LSan).
 SANITIZE_ENV = ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1 \
@@ -60,7 +61,8 @@ sanitize-build: deps $(SANITIZE_BUILD)/CMakeCache.txt
 check-sanitize: sanitize-build
 	$(SANITIZE_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS) \
 	  $(if $(strip $(SANITIZE_TESTS)),-R '$(strip $(SANITIZE_TESTS))') \
-	  $(if $(strip $(SANITIZE_EXCLUDE)),-E '$(strip $(SANITIZE_EXCLUDE))')
+	  $(if $(strip $(SANITIZE_EXCLUDE)),-E '$(strip $(SANITIZE_EXCLUDE))') \
+	  $(if $(strip $(SANITIZE_LABELS)),-L '$(strip $(SANITIZE_LABELS))')
 
 # Every libFuzzer harness for FUZZ_SECONDS (tests/fuzz/run_fuzzers.sh prints the table).
 fuzz: sanitize-build

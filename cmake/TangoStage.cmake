@@ -33,5 +33,7 @@ function(tango_add_test_suite stage)
   # Paths are compiled in (test_util.hpp), so tests find them however they are started.
   target_compile_definitions(${stage}_tests PRIVATE TANGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                     TANGO_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${stage}_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+  # Labelled by stage, so a run can pick whole suites (`ctest -L core`, make check-sanitize).
+  gtest_discover_tests(${stage}_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${stage})
 endfunction()

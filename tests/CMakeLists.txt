@@ -20,7 +20,7 @@ if(TANGO_WITH_SIM)
             --jobs 2 --memory-mb ${sweep_memory})
   add_test(NAME kill_resume
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.py --tango $<TARGET_FILE:tango> --kills 10)
-  set_tests_properties(bad_input_sweep kill_resume PROPERTIES TIMEOUT 1200 PROCESSORS 2)
+  set_tests_properties(bad_input_sweep kill_resume PROPERTIES TIMEOUT 1200 PROCESSORS 2 LABELS cli)
 else()
   # The robot build's commands only (the others need the simulator to make their fixtures).
   tango_add_test_suite(apps DEPS tango::nav nlohmann_json::nlohmann_json
