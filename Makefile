@@ -34,7 +34,8 @@ test: deps build
 
 # The robot build (TANGO_WITH_SIM=OFF: no Recast/Detour, assimp or renderer), its own folder.
 $(ROBOT_BUILD)/CMakeCache.txt:
-	cmake -S . -B $(ROBOT_BUILD) -DCMAKE_BUILD_TYPE=Release -DTANGO_WITH_SIM=OFF -DTANGO_BUILD_BENCH=OFF
+	cmake -S . -B $(ROBOT_BUILD) -DCMAKE_BUILD_TYPE=Release -DTANGO_WITH_SIM=OFF -DTANGO_BUILD_BENCH=OFF \
+	  $(if $(shell command -v ccache),-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 
 test-robot: deps $(ROBOT_BUILD)/CMakeCache.txt
 	cmake --build $(ROBOT_BUILD) -j $(JOBS)
