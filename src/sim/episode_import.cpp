@@ -155,7 +155,8 @@ DatasetIndex importEpisodes(const fs::path& out, const std::string& kind, const 
   std::vector<const SceneFiles*> found;
   std::vector<std::vector<const ImportItem*>> work;
   for (const auto& [name, list] : by_scene) {
-    const auto it = std::find_if(scenes.begin(), scenes.end(), [&](const SceneFiles& s) { return s.name == name; });
+    const std::string& scene = name;  // clang 14 cannot capture a structured binding
+    const auto it = std::find_if(scenes.begin(), scenes.end(), [&](const SceneFiles& s) { return s.name == scene; });
     if (it != scenes.end()) {
       found.push_back(&*it);
       work.push_back(list);
