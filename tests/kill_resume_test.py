@@ -130,9 +130,10 @@ def main():
     total = len((work / "eval_ref" / "results.jsonl").read_text().splitlines())
 
     def kill_window_s():
-        # Start-up plus about one run: each kill lets a resumed process finish a run or
-        # two at most, so all kills land before the evaluation is complete.
-        return 1.0 + 1.2 * eval_s / total
+        # Up to start-up plus about half a run: a resumed process finishes less than one
+        # run per kill on average, so all kills land before the evaluation is complete
+        # (with a window of a whole run, 8 of 10 landed on a loaded machine).
+        return 0.5 + 0.6 * eval_s / total
 
     n = killed_runs([tango, "eval", "--dataset", dataset, "--out", str(work / "eval")] + EVAL_ARGS, work, opts.kills,
                     rng, kill_window_s, "eval")
