@@ -24,7 +24,7 @@ if(TANGO_WITH_SIM)
 else()
   # The robot build's commands only (the others need the simulator to make their fixtures).
   tango_add_test_suite(apps DEPS tango::nav nlohmann_json::nlohmann_json
-                       EXCLUDE dataset_command_test.cpp dataset_import_command_test.cpp
+                       EXCLUDE cli_errors_test.cpp dataset_command_test.cpp dataset_import_command_test.cpp
                                dataset_scenes_command_test.cpp demo_command_test.cpp navigate_replay_test.cpp
                                render_command_test.cpp)
 endif()

@@ -10,7 +10,9 @@ import numpy as np
 import pytest
 
 import tango
-from tango import sim
+
+pytest.importorskip("tango.sim", reason="needs a simulator build")
+from tango import sim  # noqa: E402
 
 
 def test_dataset_index_round_trips(tmp_path):
