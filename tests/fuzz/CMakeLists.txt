@@ -12,6 +12,8 @@ endforeach()
 add_executable(fuzz_seeds fuzz_seeds.cpp)
 target_include_directories(fuzz_seeds PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(fuzz_seeds PRIVATE tango::eval nlohmann_json::nlohmann_json PkgConfig::LIBZIP)  # reference_fixtures.hpp
+# reference_fixtures.hpp looks for an optional archive relative to the source tree.
+target_compile_definitions(fuzz_seeds PRIVATE TANGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Next to `tango`, where run_fuzzers.sh looks for them.
 set(harness_targets ${TANGO_FUZZ_HARNESSES})
 list(TRANSFORM harness_targets APPEND _fuzz)
