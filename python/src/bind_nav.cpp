@@ -52,7 +52,6 @@ FrameArrays frameArrays(const py::array& image_in, const py::object& depth_in, c
   require(image.ndim() == 2 || (image.ndim() == 3 && (image.shape(2) == 3 || image.shape(2) == 4)),
           "image: shape {}: expected (rows, cols, 3), (rows, cols, 4) or (rows, cols)", shapeOf(image));
   f.frame.image = matFromArray(image, "image", &f.keep[0]);
-  if (!f.keep[0]) f.keep[0] = image;
   f.frame.color = enumNames(ColorOrder{}).parse(color);
   if (!depth_in.is_none()) {
     const py::array depth = nativeArray(depth_in, "depth");
@@ -67,16 +66,12 @@ FrameArrays frameArrays(const py::array& image_in, const py::object& depth_in, c
     const py::array rows_cols =
         depth.ndim() == 3 ? depth.attr("reshape")(depth.shape(0), depth.shape(1)).cast<py::array>() : depth;
     f.frame.depth = matFromArray(rows_cols, "depth", &f.keep[1]);
-    // matFromArray keeps only the copies it makes; a converted (big-endian) or reshaped
-    // array is ours alone, so the Mat over it needs it kept too.
-    if (!f.keep[1]) f.keep[1] = rows_cols;
   }
   if (!instances_in.is_none()) {
     const py::array instances = nativeArray(instances_in, "instances");
     require(dtypeName(instances) == "int32" && instances.ndim() == 2,
             "instances: {} array of shape {}: expected int32 (rows, cols)", dtypeName(instances), shapeOf(instances));
     f.frame.instances = matFromArray(instances, "instances", &f.keep[2]);
-    if (!f.keep[2]) f.keep[2] = instances;
   }
   if (!timestamp.is_none()) f.frame.timestamp_s = timestamp.cast<double>();
   if (!intrinsics.is_none()) {

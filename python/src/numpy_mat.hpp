@@ -1,9 +1,9 @@
 #pragma once
 // cv::Mat ↔ numpy without copies where possible, for every binding that passes images.
 // - matFromArray: a Mat header over the array's memory (no copy) when the array is
-//   C-contiguous in native byte order; otherwise over such a copy kept alive in `keep`
-//   (big-endian arrays are converted, not reinterpreted). The Mat is valid while the array
-//   (or `keep`) lives: use it within the bound call. At most kMaxImagePixels pixels.
+//   C-contiguous in native byte order; otherwise over such a copy (big-endian arrays are
+//   converted, not reinterpreted). `keep`, when given, holds whichever array the Mat points
+//   into; the Mat is valid while that (or the array) lives: use it within the bound call. At most kMaxImagePixels pixels.
 // - arrayFromMat: a numpy array over the Mat's pixels (no copy when the Mat is
 //   continuous), owning a Mat reference through a capsule, so the pixels live as long
 //   as the array does.
@@ -81,6 +81,8 @@ inline cv::Mat matFromArray(const py::array& array, const char* what, py::object
     contiguous = py::module_::import("numpy").attr("ascontiguousarray")(
         array, array.dtype().attr("newbyteorder")("=")).cast<py::array>();
     *keep = contiguous;
+  } else if (keep != nullptr) {
+    *keep = array;  // the caller's array may be a temporary of its own (a converted or reshaped view)
   }
   invariant(contiguous && contiguous.ndim() == array.ndim() && (contiguous.flags() & py::array::c_style) &&
                 contiguous.dtype().attr("isnative").cast<bool>(),
