@@ -12,6 +12,7 @@
 #include "core/progress.hpp"
 #include "eval/evaluation.hpp"
 #include "eval/report.hpp"
+#include "eval/results_merge.hpp"
 #include "eval/results_store.hpp"
 #include "scene_dataset_options.hpp"
 #include "sim/dataset_maker.hpp"
@@ -29,6 +30,7 @@ struct EvalOptions {
   std::optional<int> max_steps, threads, record;
   std::optional<double> success_distance;
   std::optional<std::string> perception;
+  std::string episode_list, shard;  // --episodes ID,...|@file; --shard I/N
   bool no_pictures = false, quiet = false;
 };
 
@@ -69,7 +71,10 @@ void runEval(const EvalOptions& o) {
       sim::makeDataset(dataset, dc, [&] { bar.tick(); });
     }
   }
-  const eval::EvalSummary s = eval::evaluateDataset(dataset, o.out, config, !o.quiet);
+  eval::RunSelection selection;
+  if (!o.episode_list.empty()) selection.episodes = eval::parseEpisodeList(o.episode_list);
+  if (!o.shard.empty()) selection.shard = eval::parseShard(o.shard);
+  const eval::EvalSummary s = eval::evaluateDataset(dataset, o.out, config, !o.quiet, -1, selection);
   std::printf("%d runs (%d resumed from earlier), %d successful, %.1f s\n", s.runs_total, s.runs_skipped,
               s.successes, s.wall_time_s);
   std::printf("%s", eval::summaryMarkdown(eval::groupResults(eval::readResults(std::filesystem::path(o.out) /
@@ -95,6 +100,8 @@ const CommandRegistrar kRegistrar("eval", [](CLI::App& app) {
   eval->add_option("--success-distance", o->success_distance, "success radius, metres (default 1.0)");
   eval->add_option("--perception", o->perception, "no-gt perception: gt | classical | dnn (default classical)");
   eval->add_option("--threads", o->threads, "worker threads (0 = all cores)");
+  eval->add_option("--episodes", o->episode_list, "run only these episodes: ID,ID,... or @FILE (one id a line)");
+  eval->add_option("--shard", o->shard, "run shard I of N (0 <= I < N; whole scenes; its own --out folder)");
   eval->add_option("--record", o->record, "record step panels + MP4 for the first N episodes");
   eval->add_option("--config", o->config_file, "YAML config (e.g. configs/tango.yaml)");
   eval->add_option("--set", o->overrides, "override a setting: key=value (e.g. tango.kp=0.3)");
@@ -106,12 +113,13 @@ const CommandRegistrar kRegistrar("eval", [](CLI::App& app) {
   auto* report = eval->add_subcommand("report", "regenerate summary.md/csv/png from DIR/results.jsonl");
   report->add_option("dir", *report_dir, "results folder")->required();
   report->callback([report_dir] {
+    eval::requireOneProvenance(std::filesystem::path(*report_dir) / "results.jsonl");
     eval::writeReport(*report_dir);
     std::printf("%s", eval::summaryMarkdown(eval::groupResults(
                           eval::readResults(std::filesystem::path(*report_dir) / "results.jsonl"))).c_str());
   });
-  eval->callback([o, report] {
-    if (report->parsed()) return;
+  eval->callback([o, eval] {
+    if (!eval->get_subcommands().empty()) return;  // report, merge
     require(!o->out.empty(), "--out DIR is required");
     runEval(*o);
   });

@@ -142,9 +142,20 @@ void bindEval(py::module_& parent) {
       .def_readonly("runs_done", &EvalSummary::runs_done)
       .def_readonly("successes", &EvalSummary::successes)
       .def_readonly("wall_time_s", &EvalSummary::wall_time_s);
-  m.def("evaluate_dataset", &evaluateDataset, py::arg("dataset_dir"), py::arg("out_dir"), py::arg("config"),
-        py::arg("progress") = false, py::arg("stop_after") = -1, py::call_guard<py::gil_scoped_release>(),
-        "Every run of a dataset (resumable), results.jsonl and the report in out_dir.");
+  m.def(
+      "evaluate_dataset",
+      [](const std::filesystem::path& dataset_dir, const std::filesystem::path& out_dir, const EvalConfig& config,
+         bool progress, int stop_after, std::vector<std::string> episodes, const std::string& shard) {
+        RunSelection selection;
+        selection.episodes = std::move(episodes);
+        if (!shard.empty()) selection.shard = parseShard(shard);
+        return evaluateDataset(dataset_dir, out_dir, config, progress, stop_after, selection);
+      },
+      py::arg("dataset_dir"), py::arg("out_dir"), py::arg("config"), py::arg("progress") = false,
+      py::arg("stop_after") = -1, py::arg("episodes") = std::vector<std::string>{}, py::arg("shard") = "",
+      py::call_guard<py::gil_scoped_release>(),
+      "Every run of a dataset (resumable), results.jsonl and the report in out_dir; `episodes` (ids) and "
+      "`shard` ('I/N') select part of them.");
 }
 
 }  // namespace tango::py_bind

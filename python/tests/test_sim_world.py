@@ -63,7 +63,7 @@ def test_episode_runner_reaches_the_goal(world):
     result = out["result"]
     assert result.outcome in (tev.Outcome.SUCCESS, tev.Outcome.EXCEEDED_STEPS), result.error
     assert out["positions"].shape == (result.steps + 1, 3) and len(out["acting"]) == result.steps
-    assert out["picture"].ndim == 3 and result.to_dict()["steps"] == result.steps
+    assert out["picture"].ndim == 3 and result.to_dict()["num_steps"] == result.steps
     bad = runner.run(tev.RunKey(world.episode.id, "tango", "gt-metric", "medium"))["result"]
     assert bad.outcome == tev.Outcome.ERROR and "medium" in bad.error
 

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "eval/habitat_metrics.hpp"
 
 namespace tango::eval {
 
@@ -12,8 +13,15 @@ std::string RunKey::str() const {
   return fmt::format("{}|{}|{}|{}|{}|{}", episode_id, controller, goal_source, difficulty, goals, max_steps);
 }
 
+double EpisodeResult::softSpl() const {
+  return outcome == Outcome::kError ? 0.0 : eval::softSpl(start_geodesic_m, final_geodesic_m, path_length_m);
+}
+
 nlohmann::json toJson(const EpisodeResult& r) {
-  return {{"episode", r.key.episode_id},
+  const Provenance& p = r.provenance;
+  const Backends& b = p.backends;
+  return {{"format", kResultFormat},
+          {"episode", r.key.episode_id},
           {"controller", r.key.controller},
           {"goal_source", r.key.goal_source},
           {"difficulty", r.key.difficulty},
@@ -23,15 +31,22 @@ nlohmann::json toJson(const EpisodeResult& r) {
           {"outcome", outcomeName(r.outcome)},
           {"success", r.success()},
           {"error", r.error},
-          {"steps", r.steps},
-          {"start_geodesic_m", r.start_geodesic_m},
-          {"final_geodesic_m", r.final_geodesic_m},
-          {"path_length_m", r.path_length_m},
+          {"num_steps", r.steps},
+          {"start_distance_to_goal", r.start_geodesic_m},
+          {"distance_to_goal", r.final_geodesic_m},
+          {"path_length", r.path_length_m},
           {"spl", r.spl},
+          {"soft_spl", r.softSpl()},
           {"collisions", r.collisions},
           {"fallback_fraction", r.fallback_fraction},
           {"lost_fraction", r.lost_fraction},
-          {"wall_time_s", r.wall_time_s}};
+          {"wall_time_s", r.wall_time_s},
+          {"tango_version", p.tango_version},
+          {"git_commit", p.git_commit},
+          {"config_hash", p.config_hash},
+          {"dataset_hash", p.dataset_hash},
+          {"backends",
+           {{"segmenter", b.segmenter}, {"matcher", b.matcher}, {"depth", b.depth}, {"traversability", b.traversability}}}};
 }
 
 namespace {
@@ -47,6 +62,13 @@ T field(const nlohmann::json& j, const char* key) {
 }  // namespace
 
 EpisodeResult episodeResultFromJson(const nlohmann::json& j) {
+  require(j.is_object() && j.contains("format"),
+          "result line without 'format': written by a tango before result format {} (no provenance, other "
+          "column names); rerun the evaluation into a new --out folder",
+          kResultFormat);
+  const int format = field<int>(j, "format");
+  require(format == kResultFormat, "result line format {}: this tango reads format {}; rerun the evaluation", format,
+          kResultFormat);
   EpisodeResult r;
   r.key.episode_id = field<std::string>(j, "episode");
   r.key.controller = field<std::string>(j, "controller");
@@ -57,15 +79,23 @@ EpisodeResult episodeResultFromJson(const nlohmann::json& j) {
   r.perception = field<std::string>(j, "perception");
   r.outcome = outcomeFromName(field<std::string>(j, "outcome"));
   r.error = field<std::string>(j, "error");
-  r.steps = field<int>(j, "steps");
-  r.start_geodesic_m = field<double>(j, "start_geodesic_m");
-  r.final_geodesic_m = field<double>(j, "final_geodesic_m");
-  r.path_length_m = field<double>(j, "path_length_m");
+  r.steps = field<int>(j, "num_steps");
+  r.start_geodesic_m = field<double>(j, "start_distance_to_goal");
+  r.final_geodesic_m = field<double>(j, "distance_to_goal");
+  r.path_length_m = field<double>(j, "path_length");
   r.spl = field<double>(j, "spl");
   r.collisions = field<int>(j, "collisions");
   r.fallback_fraction = field<double>(j, "fallback_fraction");
   r.lost_fraction = field<double>(j, "lost_fraction");
   r.wall_time_s = field<double>(j, "wall_time_s");
+  Provenance& p = r.provenance;
+  p.tango_version = field<std::string>(j, "tango_version");
+  p.git_commit = field<std::string>(j, "git_commit");
+  p.config_hash = field<std::string>(j, "config_hash");
+  p.dataset_hash = field<std::string>(j, "dataset_hash");
+  const nlohmann::json backends = field<nlohmann::json>(j, "backends");
+  p.backends = {field<std::string>(backends, "segmenter"), field<std::string>(backends, "matcher"),
+                field<std::string>(backends, "depth"), field<std::string>(backends, "traversability")};
   return r;
 }
 

@@ -1,12 +1,17 @@
 #pragma once
 // One evaluated run (episode × controller × goal source × difficulty × goal kind) and
-// its JSON line in results.jsonl.
+// its JSON line in results.jsonl (docs/results_format.md lists every field). Lines carry
+// "format": kResultFormat; lines of older tango versions (no "format") are refused with
+// a message asking for a rerun: they lack the provenance merge and report check.
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 
 #include "eval/metrics.hpp"
+#include "eval/provenance.hpp"
 
 namespace tango::eval {
+
+inline constexpr int kResultFormat = 2;  // 2: habitat's names, soft_spl, provenance
 
 // Identifies a run; results.jsonl holds at most one line per key.
 struct RunKey {
@@ -26,17 +31,20 @@ struct EpisodeResult {
   std::string perception;      // gt | classical | dnn (no-gt only)
   Outcome outcome = Outcome::kError;
   std::string error;           // message when outcome == kError
-  int steps = 0;               // actions taken
+  int steps = 0;               // actions taken (habitat's num_steps)
   double start_geodesic_m = 0;
-  double final_geodesic_m = 0;
+  double final_geodesic_m = 0;  // habitat's distance_to_goal
   double path_length_m = 0;
   double spl = 0;
   int collisions = 0;
   double fallback_fraction = 0;  // steps on the RoboHop fallback / steps (TANGO only)
   double lost_fraction = 0;      // steps the localiser reported lost (no-gt)
   double wall_time_s = 0;
+  Provenance provenance;
 
   bool success() const { return outcome == Outcome::kSuccess; }
+  // habitat's soft_spl (habitat_metrics.hpp); 0 for runs that ended with an error.
+  double softSpl() const;
 };
 
 nlohmann::json toJson(const EpisodeResult& result);

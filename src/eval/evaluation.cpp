@@ -18,6 +18,7 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "eval/episode_runner.hpp"
+#include "eval/provenance.hpp"
 #include "eval/recorder.hpp"
 #include "eval/report.hpp"
 #include "eval/results_store.hpp"
@@ -55,17 +56,8 @@ void checkOrStoreConfig(const fs::path& out_dir, EvalConfig config) {
     EvalConfig stored;
     stored.perception = perception::perceptionPreset(config.perception_preset);
     loadYamlFile(stored, path.string());
-    // Threads, pictures and where the scenes are do not change results.
-    stored.threads = config.threads;
-    stored.scenes_root = config.scenes_root;
-    stored.pictures = config.pictures;
-    stored.record_episodes = config.record_episodes;
-    stored.controllers = config.controllers;
-    stored.goal_sources = config.goal_sources;
-    stored.difficulties = config.difficulties;
-    stored.goals = config.goals;
-    stored.max_steps = config.max_steps;  // part of every run's key
-    require(toJson(fieldsOf(stored)) == toJson(fieldsOf(config)),
+    // Threads, pictures, where the scenes are and the run-key lists do not change results.
+    require(resultConfigHash(stored) == resultConfigHash(config),
             "'{}' holds results of a different configuration (see {}): use another --out folder", out_dir.string(),
             path.string());
     return;
@@ -76,7 +68,7 @@ void checkOrStoreConfig(const fs::path& out_dir, EvalConfig config) {
 }  // namespace
 
 EvalSummary evaluateDataset(const fs::path& dataset_dir, const fs::path& out_dir, const EvalConfig& config,
-                            bool show_progress, int stop_after) {
+                            bool show_progress, int stop_after, const RunSelection& selection) {
   config.validate();
   const auto t0 = std::chrono::steady_clock::now();
   const sim::DatasetIndex index = sim::loadDatasetIndex(dataset_dir);
@@ -84,22 +76,25 @@ EvalSummary evaluateDataset(const fs::path& dataset_dir, const fs::path& out_dir
   fs::create_directories(out_dir);
   checkOrStoreConfig(out_dir, config);
   ResultsStore store(out_dir / "results.jsonl");
+  const Provenance provenance = evalProvenance(config, dataset_dir);
   const fs::path scenes_root = sim::datasetScenesRoot(dataset_dir, index, config.scenes_root);
 
-  // Episodes grouped by scene so each scene's world is built once.
-  std::map<std::string, std::vector<sim::Episode>> by_scene;
-  std::vector<std::string> scene_order;
+  // Episodes grouped by scene so each scene's world is built once; a shard takes whole scenes.
+  selection.requireKnown(index.episodes);
+  SceneGroups groups;
+  for (const auto& name : index.episodes)
+    if (selection.wants(name)) groups.add(sim::loadDatasetEpisode(dataset_dir, name, scenes_root));
+  groups.keepShard(selection.shard, [&](const sim::Episode& ep) { return runKeysFor(ep, config).size(); });
+  const std::vector<std::string>& scene_order = groups.order;
+  const auto& by_scene = groups.episodes;
   EvalSummary summary;
-  for (const auto& name : index.episodes) {
-    sim::Episode ep = sim::loadDatasetEpisode(dataset_dir, name, scenes_root);
-    const std::string scene = ep.scene.describe();
-    if (!by_scene.count(scene)) scene_order.push_back(scene);
-    for (const auto& key : runKeysFor(ep, config)) {
-      ++summary.runs_total;
-      summary.runs_skipped += store.contains(key) ? 1 : 0;
-    }
-    by_scene[scene].push_back(std::move(ep));
-  }
+  for (const auto& scene : scene_order)
+    for (const auto& ep : by_scene.at(scene))
+      for (const auto& key : runKeysFor(ep, config)) {
+        ++summary.runs_total;
+        summary.runs_skipped += store.contains(key) ? 1 : 0;
+      }
+  if (selection.shard.count > 1) checkOrStoreShardFile(out_dir, selection.shard, summary.runs_total);
   const int todo = summary.runs_total - summary.runs_skipped;
   const bool needs_teach = std::any_of(config.goal_sources.begin(), config.goal_sources.end(),
                                        [](const std::string& s) { return s != "gt-metric"; });
@@ -133,7 +128,9 @@ EvalSummary evaluateDataset(const fs::path& dataset_dir, const fs::path& out_dir
           recorder = std::make_unique<EpisodeRecorder>(out_dir / "recordings" / ep.id / runName(key));
           trace.recorder = recorder.get();
         }
-        const EpisodeResult r = runner.run(key, &trace);
+        EpisodeResult r = runner.run(key, &trace);
+        r.provenance = provenance;
+        r.provenance.backends = backendsFor(config, key.goal_source);
         if (r.outcome == Outcome::kError) {
           std::lock_guard lock(first_error_mutex);
           if (first_error.empty()) first_error = fmt::format("{}: {}", key.str(), r.error);

@@ -9,6 +9,7 @@
 
 #include "eval/eval_config.hpp"
 #include "eval/episode_result.hpp"
+#include "eval/run_selection.hpp"
 #include "sim/episode.hpp"
 
 namespace tango::eval {
@@ -27,7 +28,10 @@ std::vector<RunKey> runKeysFor(const sim::Episode& episode, const EvalConfig& co
 // Runs what is missing from out_dir/results.jsonl and writes the report. The config is
 // stored as out_dir/config.yaml; resuming with a different config is a tango::Error.
 // `stop_after` (tests) stops after that many new runs, as an interruption would.
+// `selection` limits the runs to some episodes and/or one shard (run_selection.hpp); a
+// shard's folder records it in shard.json (resuming it as another shard is a tango::Error).
 EvalSummary evaluateDataset(const std::filesystem::path& dataset_dir, const std::filesystem::path& out_dir,
-                            const EvalConfig& config, bool progress = true, int stop_after = -1);
+                            const EvalConfig& config, bool progress = true, int stop_after = -1,
+                            const RunSelection& selection = {});
 
 }  // namespace tango::eval
