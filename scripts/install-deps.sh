@@ -16,6 +16,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
   python3-onnx                           # only to generate tiny ONNX test models
+  slurm-wlm munge                        # only for tests/cluster/slurm_test.sh: a one-node Slurm cluster
 )
 
 missing=()
