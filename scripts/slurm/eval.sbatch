@@ -19,13 +19,19 @@ if [ $# -lt 2 ] || [ -z "${SLURM_ARRAY_TASK_ID:-}" ]; then
 fi
 dataset=$1 out=$2
 shift 2
-# Shards are numbered 0..N-1: the array must be 0-<N-1> (a %limit is fine, a step is not).
-if [ "${SLURM_ARRAY_TASK_MIN}" -ne 0 ] || [ "${SLURM_ARRAY_TASK_COUNT}" -ne $((SLURM_ARRAY_TASK_MAX + 1)) ]; then
-  echo "eval.sbatch: --array must be 0-<N-1>, got ${SLURM_ARRAY_TASK_MIN}-${SLURM_ARRAY_TASK_MAX}" \
-    "(${SLURM_ARRAY_TASK_COUNT} tasks)" >&2
+# Shards are numbered 0..N-1. N is SHARDS when set (to rerun some tasks of an array:
+# SHARDS=8 sbatch --array=3,5 ...), else the array's size, which must then be 0-<N-1>
+# (a %limit is fine, a step is not).
+if [ -n "${SHARDS:-}" ]; then
+  count=$SHARDS
+elif [ "${SLURM_ARRAY_TASK_MIN}" -eq 0 ] && [ "${SLURM_ARRAY_TASK_COUNT}" -eq $((SLURM_ARRAY_TASK_MAX + 1)) ]; then
+  count=$SLURM_ARRAY_TASK_COUNT
+else
+  echo "eval.sbatch: --array must be 0-<N-1> (got ${SLURM_ARRAY_TASK_MIN}-${SLURM_ARRAY_TASK_MAX}," \
+    "${SLURM_ARRAY_TASK_COUNT} tasks), or set SHARDS=N to run some of N shards" >&2
   exit 2
 fi
-shard="${SLURM_ARRAY_TASK_ID}/${SLURM_ARRAY_TASK_COUNT}"
+shard="${SLURM_ARRAY_TASK_ID}/${count}"
 echo "eval.sbatch: shard ${shard} on $(hostname) with ${SLURM_CPUS_PER_TASK:-1} threads"
 exec "${TANGO:-tango}" eval --dataset "$dataset" --out "$out/shard-${SLURM_ARRAY_TASK_ID}" --shard "$shard" \
   --threads "${SLURM_CPUS_PER_TASK:-1}" --quiet "$@"
