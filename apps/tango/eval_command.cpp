@@ -75,8 +75,8 @@ void runEval(const EvalOptions& o) {
   if (!o.episode_list.empty()) selection.episodes = eval::parseEpisodeList(o.episode_list);
   if (!o.shard.empty()) selection.shard = eval::parseShard(o.shard);
   const eval::EvalSummary s = eval::evaluateDataset(dataset, o.out, config, !o.quiet, -1, selection);
-  std::printf("%d runs (%d resumed from earlier), %d successful, %.1f s\n", s.runs_total, s.runs_skipped,
-              s.successes, s.wall_time_s);
+  std::printf("%d runs (%d resumed from earlier, %d errors retried), %d successful, %.1f s\n", s.runs_total,
+              s.runs_skipped, s.runs_retried, s.successes, s.wall_time_s);
   std::printf("%s", eval::summaryMarkdown(eval::groupResults(eval::readResults(std::filesystem::path(o.out) /
                                                                                 "results.jsonl")))
                         .c_str());

@@ -18,11 +18,13 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "eval/episode_runner.hpp"
+#include "eval/error_retry.hpp"
 #include "eval/provenance.hpp"
 #include "eval/recorder.hpp"
 #include "eval/report.hpp"
 #include "eval/results_store.hpp"
 #include "eval/run_figure.hpp"
+#include "eval/setup_check.hpp"
 #include "sim/dataset.hpp"
 
 namespace fs = std::filesystem;
@@ -73,8 +75,10 @@ EvalSummary evaluateDataset(const fs::path& dataset_dir, const fs::path& out_dir
   const auto t0 = std::chrono::steady_clock::now();
   const sim::DatasetIndex index = sim::loadDatasetIndex(dataset_dir);
   require(!index.episodes.empty(), "dataset '{}' lists no episodes", dataset_dir.string());
+  checkEvalSetup(config, dataset_dir, index, selection);  // before anything is written
   fs::create_directories(out_dir);
   checkOrStoreConfig(out_dir, config);
+  const int retried = dropErrorRuns(out_dir / "results.jsonl");
   ResultsStore store(out_dir / "results.jsonl");
   const Provenance provenance = evalProvenance(config, dataset_dir);
   const fs::path scenes_root = sim::datasetScenesRoot(dataset_dir, index, config.scenes_root);
@@ -88,6 +92,7 @@ EvalSummary evaluateDataset(const fs::path& dataset_dir, const fs::path& out_dir
   const std::vector<std::string>& scene_order = groups.order;
   const auto& by_scene = groups.episodes;
   EvalSummary summary;
+  summary.runs_retried = retried;
   for (const auto& scene : scene_order)
     for (const auto& ep : by_scene.at(scene))
       for (const auto& key : runKeysFor(ep, config)) {

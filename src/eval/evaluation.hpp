@@ -17,6 +17,7 @@ namespace tango::eval {
 struct EvalSummary {
   int runs_total = 0;    // runs the config asks for
   int runs_skipped = 0;  // already in results.jsonl (resumed)
+  int runs_retried = 0;  // recorded as errors by an earlier evaluation, so run again
   int runs_done = 0;     // run now
   int successes = 0;     // among all runs in results.jsonl
   double wall_time_s = 0;
@@ -25,7 +26,9 @@ struct EvalSummary {
 // The runs of one episode the config asks for (alt-goal runs only where it has one).
 std::vector<RunKey> runKeysFor(const sim::Episode& episode, const EvalConfig& config);
 
-// Runs what is missing from out_dir/results.jsonl and writes the report. The config is
+// Runs what is missing from out_dir/results.jsonl and writes the report. Setup errors
+// (setup_check.hpp) are a tango::Error before anything is written; runs recorded as
+// errors are run again (error_retry.hpp). The config is
 // stored as out_dir/config.yaml; resuming with a different config is a tango::Error.
 // `stop_after` (tests) stops after that many new runs, as an interruption would.
 // `selection` limits the runs to some episodes and/or one shard (run_selection.hpp); a

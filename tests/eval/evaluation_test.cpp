@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "eval/results_store.hpp"
 #include "sim/dataset_maker.hpp"
+#include "results_test_util.hpp"
 #include "test_util.hpp"
 
 namespace tango::eval {
@@ -41,16 +42,7 @@ EvalConfig smallConfig() {
   return c;
 }
 
-// Results without the wall time, sorted by key: what must not depend on threads or resumes.
-std::vector<std::string> comparable(const fs::path& out) {
-  std::vector<std::string> lines;
-  for (auto r : readResults(out / "results.jsonl")) {
-    r.wall_time_s = 0;
-    lines.push_back(toJson(r).dump());
-  }
-  std::sort(lines.begin(), lines.end());
-  return lines;
-}
+std::vector<std::string> comparable(const fs::path& out) { return test::comparableResults(out / "results.jsonl"); }
 
 TEST(Evaluation, SameResultsWithOneAndTwoThreads) {
   const auto dir = test::tempDir("threads");

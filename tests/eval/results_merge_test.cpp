@@ -10,6 +10,7 @@
 #include "eval/evaluation.hpp"
 #include "eval/results_store.hpp"
 #include "sim/dataset_maker.hpp"
+#include "results_test_util.hpp"
 #include "test_util.hpp"
 
 namespace tango::eval {
@@ -39,17 +40,6 @@ EvalConfig smallConfig() {
   c.max_steps = 40;  // bookkeeping, not navigation skill
   c.pictures = false;
   return c;
-}
-
-// Results without the wall time (file order when `sort` is false).
-std::vector<std::string> lines(const fs::path& out, bool sort) {
-  std::vector<std::string> out_lines;
-  for (auto r : readResults(out / "results.jsonl")) {
-    r.wall_time_s = 0;
-    out_lines.push_back(toJson(r).dump());
-  }
-  if (sort) std::sort(out_lines.begin(), out_lines.end());
-  return out_lines;
 }
 
 // The single-process run, once per test process.
@@ -86,7 +76,7 @@ TEST(ResultsMerge, UnevenShardsMergeToTheSingleProcessRun) {
     const MergeSummary m = mergeResults(shards, merged);
     EXPECT_EQ(m.runs, 6);
     EXPECT_EQ(m.folders, n);
-    EXPECT_EQ(lines(merged, true), lines(single(), true));  // run for run
+    EXPECT_EQ(test::comparableResults(merged / "results.jsonl"), test::comparableResults(single() / "results.jsonl"));  // run for run
     const auto results = readResults(merged / "results.jsonl");
     EXPECT_TRUE(std::is_sorted(results.begin(), results.end(),
                                [](const auto& a, const auto& b) { return a.key.str() < b.key.str(); }));

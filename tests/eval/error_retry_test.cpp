@@ -1,0 +1,76 @@
+#include "eval/error_retry.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "eval/evaluation.hpp"
+#include "eval/results_store.hpp"
+#include "sim/dataset_maker.hpp"
+#include "results_test_util.hpp"
+#include "test_util.hpp"
+
+namespace tango::eval {
+namespace {
+namespace fs = std::filesystem;
+
+EvalConfig smallConfig() {
+  EvalConfig c = loadEvalConfig("", {});
+  c.controllers = {"robohop", "tango"};
+  c.goal_sources = {"gt-metric"};
+  c.difficulties = {"easy"};
+  c.max_steps = 30;  // bookkeeping, not navigation skill
+  c.pictures = false;
+  return c;
+}
+
+TEST(ErrorRetry, ErrorRowsAreRunAgainOnResume) {
+  const auto dir = test::tempDir("retry");
+  sim::DatasetConfig dc;
+  dc.houses = 1;
+  dc.episodes_per_house = 1;
+  dc.seed = 2;
+  sim::makeDataset(dir / "ds", dc);
+  evaluateDataset(dir / "ds", dir / "full", smallConfig(), false);
+  // An earlier evaluation that failed one run (as a missing model or a bug would): the
+  // robohop line says error.
+  fs::create_directories(dir / "cut");
+  fs::copy_file(dir / "full/config.yaml", dir / "cut/config.yaml");
+  std::string text;
+  for (auto r : readResults(dir / "full/results.jsonl")) {
+    if (r.key.controller == "robohop") {
+      r.outcome = Outcome::kError;
+      r.error = "perception.dnn.fastsam.model 'x.onnx' cannot be read";
+    }
+    text += toJson(r).dump() + "\n";
+  }
+  test::writeBytes(dir / "cut/results.jsonl", text);
+  const EvalSummary s = evaluateDataset(dir / "ds", dir / "cut", smallConfig(), false);
+  EXPECT_EQ(s.runs_retried, 1);
+  EXPECT_EQ(s.runs_skipped, 1);  // the tango run was fine
+  EXPECT_EQ(s.runs_done, 1);
+  EXPECT_EQ(test::comparableResults(dir / "cut/results.jsonl"), test::comparableResults(dir / "full/results.jsonl"));
+  EXPECT_EQ(dropErrorRuns(dir / "cut/results.jsonl"), 0);  // nothing left to retry
+}
+
+TEST(ErrorRetry, DropsOnlyErrorLines) {
+  const auto dir = test::tempDir("drop");
+  EXPECT_EQ(dropErrorRuns(dir / "none.jsonl"), 0);
+  EpisodeResult ok, bad;
+  ok.key = {"e1", "tango", "gt-metric", "easy", "teach", 30};
+  ok.outcome = Outcome::kSuccess;
+  bad.key = {"e2", "tango", "gt-metric", "easy", "teach", 30};
+  test::writeBytes(dir / "r.jsonl", toJson(ok).dump() + "\n" + toJson(bad).dump() + "\n");
+  EXPECT_EQ(dropErrorRuns(dir / "r.jsonl"), 1);
+  const auto left = readResults(dir / "r.jsonl");
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_EQ(left[0].key, ok.key);
+  test::writeBytes(dir / "r.jsonl", "{broken\n");
+  EXPECT_THROW(dropErrorRuns(dir / "r.jsonl"), Error);
+}
+
+}  // namespace
+}  // namespace tango::eval
