@@ -12,7 +12,6 @@
 #include "core/progress.hpp"
 #include "eval/evaluation.hpp"
 #include "eval/report.hpp"
-#include "eval/results_merge.hpp"
 #include "eval/results_store.hpp"
 #include "scene_dataset_options.hpp"
 #include "sim/dataset_maker.hpp"
@@ -113,7 +112,6 @@ const CommandRegistrar kRegistrar("eval", [](CLI::App& app) {
   auto* report = eval->add_subcommand("report", "regenerate summary.md/csv/png from DIR/results.jsonl");
   report->add_option("dir", *report_dir, "results folder")->required();
   report->callback([report_dir] {
-    eval::requireOneProvenance(std::filesystem::path(*report_dir) / "results.jsonl");
     eval::writeReport(*report_dir);
     std::printf("%s", eval::summaryMarkdown(eval::groupResults(
                           eval::readResults(std::filesystem::path(*report_dir) / "results.jsonl"))).c_str());

@@ -19,7 +19,7 @@
 #include "core/progress.hpp"
 #include "eval/episode_runner.hpp"
 #include "eval/error_retry.hpp"
-#include "eval/provenance.hpp"
+#include "eval/provenance_check.hpp"
 #include "eval/recorder.hpp"
 #include "eval/report.hpp"
 #include "eval/results_store.hpp"
@@ -81,6 +81,7 @@ EvalSummary evaluateDataset(const fs::path& dataset_dir, const fs::path& out_dir
   const int retried = dropErrorRuns(out_dir / "results.jsonl");
   ResultsStore store(out_dir / "results.jsonl");
   const Provenance provenance = evalProvenance(config, dataset_dir);
+  requireResumable(store.results(), provenance, out_dir);
   const fs::path scenes_root = sim::datasetScenesRoot(dataset_dir, index, config.scenes_root);
 
   // Episodes grouped by scene so each scene's world is built once; a shard takes whole scenes.

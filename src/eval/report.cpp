@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "eval/provenance_check.hpp"
 #include "eval/results_store.hpp"
 #include "eval/summary_figure.hpp"
 
@@ -25,7 +26,9 @@ int rank(const std::string& v) {
 
 std::string cell(const GroupStats* g) {
   if (g == nullptr) return "–";
-  return fmt::format("{:.1f} ({}/{}), SPL {:.2f}", g->success_pct, g->successes, g->episodes, g->mean_spl);
+  return fmt::format("{:.1f} [{:.0f}–{:.0f}] ({}/{}), SPL {:.2f}, soft {:.2f}", g->success_pct,
+                     100.0 * g->success_ci.low, 100.0 * g->success_ci.high, g->successes, g->episodes, g->mean_spl,
+                     g->mean_soft_spl);
 }
 
 const GroupStats* find(const std::vector<GroupStats>& groups, const std::string& controller,
@@ -64,20 +67,21 @@ std::vector<GroupStats> groupResults(const std::vector<EpisodeResult>& results) 
     g.successes += r.success() ? 1 : 0;
     g.errors += r.outcome == Outcome::kError ? 1 : 0;
     g.mean_spl += r.spl;
-    g.mean_steps += r.steps;
-    g.mean_final_geodesic_m += r.final_geodesic_m;
+    g.mean_soft_spl += r.softSpl();
+    g.mean_num_steps += r.steps;
+    g.mean_distance_to_goal += r.final_geodesic_m;
     g.mean_collisions += r.collisions;
     g.mean_fallback_fraction += r.fallback_fraction;
+    g.mean_lost_fraction += r.lost_fraction;
   }
   std::vector<GroupStats> out;
   for (auto& [key, g] : by_key) {
     const double n = g.episodes;
     g.success_pct = 100.0 * g.successes / n;
-    g.mean_spl /= n;
-    g.mean_steps /= n;
-    g.mean_final_geodesic_m /= n;
-    g.mean_collisions /= n;
-    g.mean_fallback_fraction /= n;
+    g.success_ci = wilsonInterval(g.successes, g.episodes);
+    for (double* mean : {&g.mean_spl, &g.mean_soft_spl, &g.mean_num_steps, &g.mean_distance_to_goal,
+                         &g.mean_collisions, &g.mean_fallback_fraction, &g.mean_lost_fraction})
+      *mean /= n;
     out.push_back(g);
   }
   std::sort(out.begin(), out.end(), [](const GroupStats& a, const GroupStats& b) {
@@ -88,7 +92,9 @@ std::vector<GroupStats> groupResults(const std::vector<EpisodeResult>& results) 
 }
 
 std::string summaryMarkdown(const std::vector<GroupStats>& groups) {
-  std::string md = "# tango evaluation summary\n\nCells: success % (successes/episodes), mean SPL.\n";
+  std::string md =
+      "# tango evaluation summary\n\nCells: success % [95 % Wilson interval] (successes/episodes), mean SPL, mean "
+      "soft-SPL (docs/results_format.md).\n";
   if (groups.empty()) return md + "\nNo results yet.\n";
   const std::vector<std::string> difficulties = distinct(groups, [](const auto& g) { return g.difficulty; });
   int main_steps = 0;
@@ -142,31 +148,37 @@ std::string summaryMarkdown(const std::vector<GroupStats>& groups) {
       }
   if (!t4.empty()) md += "\n## Table IV: teach vs alt (seen-but-unvisited) goals\n\n" + header("goal source / controller / goals", difficulties) + t4;
 
-  md += "\n## All groups\n\n| controller | goal source | difficulty | goals | max steps | episodes | success % | SPL | "
-        "mean steps | mean final dist (m) | collisions | fallback % | errors |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md += "\n## All groups\n\n| controller | goal source | difficulty | goals | max steps | episodes | success % | "
+        "95 % CI | SPL | soft-SPL | num steps | distance to goal (m) | collisions | fallback % | lost % | errors |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& g : groups)
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {:.1f} | {:.3f} | {:.1f} | {:.2f} | {:.1f} | {:.1f} | {} |\n",
-                      g.controller, g.goal_source, g.difficulty, g.goals, g.max_steps, g.episodes, g.success_pct,
-                      g.mean_spl, g.mean_steps, g.mean_final_geodesic_m, g.mean_collisions,
-                      100.0 * g.mean_fallback_fraction, g.errors);
+    md += fmt::format(
+        "| {} | {} | {} | {} | {} | {} | {:.1f} | {:.1f}–{:.1f} | {:.3f} | {:.3f} | {:.1f} | {:.2f} | {:.1f} | {:.1f} | "
+        "{:.1f} | {} |\n",
+        g.controller, g.goal_source, g.difficulty, g.goals, g.max_steps, g.episodes, g.success_pct,
+        100.0 * g.success_ci.low, 100.0 * g.success_ci.high, g.mean_spl, g.mean_soft_spl, g.mean_num_steps,
+        g.mean_distance_to_goal, g.mean_collisions, 100.0 * g.mean_fallback_fraction, 100.0 * g.mean_lost_fraction,
+        g.errors);
   return md;
 }
 
 std::string summaryCsv(const std::vector<GroupStats>& groups) {
   std::string csv =
-      "controller,goal_source,difficulty,goals,max_steps,episodes,successes,success_pct,mean_spl,mean_steps,"
-      "mean_final_geodesic_m,mean_collisions,mean_fallback_fraction,errors\n";
+      "controller,goal_source,difficulty,goals,max_steps,episodes,successes,errors,success,success_ci_low,"
+      "success_ci_high,spl,soft_spl,num_steps,distance_to_goal,collisions,fallback_fraction,lost_fraction\n";
   for (const auto& g : groups)
-    csv += fmt::format("{},{},{},{},{},{},{},{:.2f},{:.4f},{:.2f},{:.3f},{:.2f},{:.4f},{}\n", g.controller,
-                       g.goal_source, g.difficulty, g.goals, g.max_steps, g.episodes, g.successes, g.success_pct,
-                       g.mean_spl, g.mean_steps, g.mean_final_geodesic_m, g.mean_collisions,
-                       g.mean_fallback_fraction, g.errors);
+    csv += fmt::format("{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f},{:.3f},{:.2f},{:.4f},{:.4f}\n",
+                       g.controller, g.goal_source, g.difficulty, g.goals, g.max_steps, g.episodes, g.successes,
+                       g.errors, g.success_pct / 100.0, g.success_ci.low, g.success_ci.high, g.mean_spl,
+                       g.mean_soft_spl, g.mean_num_steps, g.mean_distance_to_goal, g.mean_collisions,
+                       g.mean_fallback_fraction, g.mean_lost_fraction);
   return csv;
 }
 
 void writeReport(const std::filesystem::path& dir) {
   const auto path = dir / "results.jsonl";
   require(std::filesystem::exists(path), "no results in '{}': expected {}", dir.string(), path.string());
+  requireOneProvenance(path);
   const auto groups = groupResults(readResults(path));
   writeFileAtomic(dir / "summary.md", summaryMarkdown(groups));
   writeFileAtomic(dir / "summary.csv", summaryCsv(groups));

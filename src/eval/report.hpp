@@ -8,10 +8,12 @@
 #include <vector>
 
 #include "eval/episode_result.hpp"
+#include "eval/wilson_interval.hpp"
 
 namespace tango::eval {
 
-// Aggregate over the runs sharing everything but the episode.
+// Aggregate over the runs sharing everything but the episode; means are over all runs of
+// the group (errors count as failures with their recorded values).
 struct GroupStats {
   std::string controller, goal_source, difficulty, goals;
   int max_steps = 0;
@@ -19,11 +21,14 @@ struct GroupStats {
   int successes = 0;
   int errors = 0;
   double success_pct = 0;
+  Interval success_ci;  // 95 % Wilson interval of the success rate (fractions)
   double mean_spl = 0;
-  double mean_steps = 0;
-  double mean_final_geodesic_m = 0;
+  double mean_soft_spl = 0;
+  double mean_num_steps = 0;
+  double mean_distance_to_goal = 0;  // m, at the end of the run
   double mean_collisions = 0;
   double mean_fallback_fraction = 0;
+  double mean_lost_fraction = 0;
 };
 
 std::vector<GroupStats> groupResults(const std::vector<EpisodeResult>& results);
@@ -33,7 +38,8 @@ std::string summaryMarkdown(const std::vector<GroupStats>& groups);
 std::string summaryCsv(const std::vector<GroupStats>& groups);
 
 // Writes summary.md, summary.csv and summary.png into `dir` (atomically) from
-// dir/results.jsonl. tango::Error if there is no results file.
+// dir/results.jsonl. tango::Error if there is no results file or its lines differ in
+// provenance (requireOneProvenance).
 void writeReport(const std::filesystem::path& dir);
 
 }  // namespace tango::eval

@@ -11,6 +11,7 @@
 #include "core/atomic_file.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "eval/provenance_check.hpp"
 #include "eval/report.hpp"
 #include "eval/results_store.hpp"
 #include "eval/shards.hpp"
@@ -64,33 +65,6 @@ void copyTree(const fs::path& from, const fs::path& to) {
 }
 
 }  // namespace
-
-void requireOneProvenance(const std::vector<EpisodeResult>& results, const std::vector<std::string>& origins) {
-  require(origins.size() == results.size(), "requireOneProvenance: {} origins for {} results", origins.size(),
-          results.size());
-  if (results.empty()) return;
-  const Provenance& a = results.front().provenance;
-  for (std::size_t i = 1; i < results.size(); ++i) {
-    const Provenance& b = results[i].provenance;
-    const auto check = [&](const char* what, const std::string& x, const std::string& y) {
-      require(x == y,
-              "results of different {}: {} ({}) and {} ({}); merge and report only combine runs of one tango "
-              "build, configuration and dataset: rerun the odd ones",
-              what, origins.front(), x, origins[i], y);
-    };
-    check("tango versions", a.tango_version, b.tango_version);
-    check("git commits", a.git_commit, b.git_commit);
-    check("configurations (config_hash)", a.config_hash, b.config_hash);
-    check("datasets (dataset_hash)", a.dataset_hash, b.dataset_hash);
-  }
-}
-
-void requireOneProvenance(const fs::path& results_file) {
-  const std::vector<EpisodeResult> results = readResults(results_file);
-  std::vector<std::string> origins;
-  for (const auto& r : results) origins.push_back(fmt::format("'{}' run '{}'", results_file.string(), r.key.str()));
-  requireOneProvenance(results, origins);
-}
 
 MergeSummary mergeResults(const std::vector<fs::path>& dirs, const fs::path& out_dir) {
   require(!dirs.empty(), "merge: expected at least one results folder");

@@ -16,12 +16,6 @@ struct MergeSummary {
   int runs = 0;
 };
 
-// tango::Error unless every result has the same tango version, git commit, config hash
-// and dataset hash as the first; the message names `origin_of(i)` of both lines.
-void requireOneProvenance(const std::vector<EpisodeResult>& results, const std::vector<std::string>& origins);
-// The same for the lines of one results.jsonl (`tango eval report`).
-void requireOneProvenance(const std::filesystem::path& results_file);
-
 // Reads DIR/results.jsonl (+ config.yaml, + shard.json when sharded) of every folder and
 // writes out_dir/{config.yaml,results.jsonl} (runs sorted by key), copies the pictures and
 // recordings, and writes the report. tango::Error, before anything is written, when:

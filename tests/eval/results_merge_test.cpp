@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "eval/evaluation.hpp"
+#include "eval/provenance_check.hpp"
 #include "eval/results_store.hpp"
 #include "sim/dataset_maker.hpp"
 #include "results_test_util.hpp"

@@ -76,9 +76,17 @@ TEST(Report, TableOneCountsAndPercentages) {
   EXPECT_EQ(groups[1].successes, 2);
   EXPECT_NEAR(groups[1].success_pct, 66.667, 1e-3);
   EXPECT_NEAR(groups[1].mean_spl, (0.8 + 0.6) / 3, 1e-12);
+  // 2 of 3: Wilson 95 % interval [0.2077, 0.9385] (wilson_interval_test.cpp has the formula).
+  EXPECT_NEAR(groups[1].success_ci.low, 0.2077, 1e-4);
+  EXPECT_NEAR(groups[1].success_ci.high, 0.9385, 1e-4);
+  // soft-SPL: start 3 m, path 4 m, final 0.9 m (success) or 2.5 m: (1 - d/3) · 3/4 each,
+  // (0.525 + 0.125 + 0.525) / 3 = 0.3917.
+  EXPECT_NEAR(groups[1].mean_soft_spl, (0.525 + 0.125 + 0.525) / 3, 1e-12);
   const std::string md = summaryMarkdown(groups);
-  EXPECT_NE(md.find("| gt-metric / tango | 66.7 (2/3), SPL 0.47 |"), std::string::npos) << md;
-  EXPECT_NE(summaryCsv(groups).find("tango,gt-metric,hard,teach,500,3,2,66.67"), std::string::npos);
+  EXPECT_NE(md.find("| gt-metric / tango | 66.7 [21–94] (2/3), SPL 0.47, soft 0.39 |"), std::string::npos) << md;
+  EXPECT_NE(summaryCsv(groups).find("tango,gt-metric,hard,teach,500,3,2,0,0.6667,0.2077,0.9385,0.4667,0.3917"),
+            std::string::npos)
+      << summaryCsv(groups);
 }
 
 TEST(Report, WritesFilesFromResults) {
