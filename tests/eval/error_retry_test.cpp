@@ -17,24 +17,12 @@ namespace tango::eval {
 namespace {
 namespace fs = std::filesystem;
 
-EvalConfig smallConfig() {
-  EvalConfig c = loadEvalConfig("", {});
-  c.controllers = {"robohop", "tango"};
-  c.goal_sources = {"gt-metric"};
-  c.difficulties = {"easy"};
-  c.max_steps = 30;  // bookkeeping, not navigation skill
-  c.pictures = false;
-  return c;
-}
+EvalConfig smallConfig() { return test::shortRunConfig({"gt-metric"}, 30); }
 
 TEST(ErrorRetry, ErrorRowsAreRunAgainOnResume) {
   const auto dir = test::tempDir("retry");
-  sim::DatasetConfig dc;
-  dc.houses = 1;
-  dc.episodes_per_house = 1;
-  dc.seed = 2;
-  sim::makeDataset(dir / "ds", dc);
-  evaluateDataset(dir / "ds", dir / "full", smallConfig(), false);
+  const fs::path ds = test::makeSmallDataset("retry_dataset", 1, 2);
+  evaluateDataset(ds, dir / "full", smallConfig(), false);
   // An earlier evaluation that failed one run (as a missing model or a bug would): the
   // robohop line says error.
   fs::create_directories(dir / "cut");
@@ -48,7 +36,7 @@ TEST(ErrorRetry, ErrorRowsAreRunAgainOnResume) {
     text += toJson(r).dump() + "\n";
   }
   test::writeBytes(dir / "cut/results.jsonl", text);
-  const EvalSummary s = evaluateDataset(dir / "ds", dir / "cut", smallConfig(), false);
+  const EvalSummary s = evaluateDataset(ds, dir / "cut", smallConfig(), false);
   EXPECT_EQ(s.runs_retried, 1);
   EXPECT_EQ(s.runs_skipped, 1);  // the tango run was fine
   EXPECT_EQ(s.runs_done, 1);

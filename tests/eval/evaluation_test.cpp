@@ -18,29 +18,11 @@ namespace fs = std::filesystem;
 
 // One small dataset for the whole suite: 2 houses x 1 episode.
 const fs::path& dataset() {
-  static const fs::path dir = [] {
-    const fs::path d = test::processFixtureDir("eval_dataset") / "dataset";
-    {
-      sim::DatasetConfig c;
-      c.houses = 2;
-      c.episodes_per_house = 1;
-      c.seed = 11;
-      sim::makeDataset(d, c);
-    }
-    return d;
-  }();
+  static const fs::path dir = test::makeSmallDataset("eval_dataset", 2, 11);
   return dir;
 }
 
-EvalConfig smallConfig() {
-  EvalConfig c = loadEvalConfig("", {});
-  c.controllers = {"robohop", "tango"};
-  c.goal_sources = {"gt-metric", "gt-topological"};
-  c.difficulties = {"easy"};
-  c.max_steps = 60;  // short runs: these tests check bookkeeping, not navigation skill
-  c.pictures = false;
-  return c;
-}
+EvalConfig smallConfig() { return test::shortRunConfig({"gt-metric", "gt-topological"}, 60); }
 
 std::vector<std::string> comparable(const fs::path& out) { return test::comparableResults(out / "results.jsonl"); }
 

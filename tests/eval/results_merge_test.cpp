@@ -21,27 +21,11 @@ namespace fs = std::filesystem;
 // 3 houses x 1 episode: 3 scenes of equal run counts, so 2 shards are uneven (2 + 1
 // scenes) and 4 shards leave one empty.
 const fs::path& dataset() {
-  static const fs::path dir = [] {
-    const fs::path d = test::processFixtureDir("merge_dataset") / "dataset";
-    sim::DatasetConfig c;
-    c.houses = 3;
-    c.episodes_per_house = 1;
-    c.seed = 5;
-    sim::makeDataset(d, c);
-    return d;
-  }();
+  static const fs::path dir = test::makeSmallDataset("merge_dataset", 3, 5);
   return dir;
 }
 
-EvalConfig smallConfig() {
-  EvalConfig c = loadEvalConfig("", {});
-  c.controllers = {"robohop", "tango"};
-  c.goal_sources = {"gt-metric"};
-  c.difficulties = {"easy"};
-  c.max_steps = 40;  // bookkeeping, not navigation skill
-  c.pictures = false;
-  return c;
-}
+EvalConfig smallConfig() { return test::shortRunConfig({"gt-metric"}, 40); }
 
 // The single-process run, once per test process.
 const fs::path& single() {

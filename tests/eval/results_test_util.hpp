@@ -1,14 +1,41 @@
 #pragma once
-// Shared by the eval tests: a results.jsonl as comparable lines.
+// Shared by the eval tests: small generated datasets, a short-run config and a
+// results.jsonl as comparable lines.
 #include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "eval/eval_config.hpp"
 #include "eval/results_store.hpp"
+#include "sim/dataset_maker.hpp"
+#include "test_util.hpp"
 
 namespace tango::test {
+
+// `houses` houses x 1 episode made with `seed`, once per test process under `name`.
+inline std::filesystem::path makeSmallDataset(const std::string& name, int houses, std::uint64_t seed) {
+  const std::filesystem::path d = processFixtureDir(name) / "dataset";
+  sim::DatasetConfig c;
+  c.houses = houses;
+  c.episodes_per_house = 1;
+  c.seed = seed;
+  sim::makeDataset(d, c);
+  return d;
+}
+
+// robohop and tango from easy starts with `goal_sources`, `max_steps` steps, no pictures:
+// short runs for tests of bookkeeping, not navigation skill.
+inline eval::EvalConfig shortRunConfig(std::vector<std::string> goal_sources, int max_steps) {
+  eval::EvalConfig c = eval::loadEvalConfig("", {});
+  c.controllers = {"robohop", "tango"};
+  c.goal_sources = std::move(goal_sources);
+  c.difficulties = {"easy"};
+  c.max_steps = max_steps;
+  c.pictures = false;
+  return c;
+}
 
 // The lines of `file` without the wall time, sorted: what must not depend on threads,
 // resumes, shards or retries.
