@@ -89,7 +89,7 @@ cv::Mat drawSummaryFigure(const std::vector<GroupStats>& all) {
   int plot_top[2];
   for (int p = 0; p < 2; ++p) {
     y += 18;  // plot title
-    plot_top[p] = y + 16;
+    plot_top[p] = y + 18;
     y = plot_top[p] + plot_h[p] + 24;  // difficulty labels
   }
 
@@ -99,7 +99,7 @@ cv::Mat drawSummaryFigure(const std::vector<GroupStats>& all) {
   const int width = std::max({360, col_w * std::max<int>(1, static_cast<int>(sources.size())) + 10,
                               textWidth(note, 0.4) + 20});
   std::vector<std::pair<cv::Point, std::string>> legend;
-  int lx = 10, ly = y + 14;
+  int lx = 10, ly = y + 22;
   for (const auto& c : controllers) {
     const int item_w = 18 + textWidth(c, 0.45) + 24;
     if (lx + item_w > width && lx > 10) {
@@ -118,7 +118,7 @@ cv::Mat drawSummaryFigure(const std::vector<GroupStats>& all) {
     for (int p = 0; p < 2; ++p) {
       const Plot& plot = plots[static_cast<std::size_t>(p)];
       const int top = plot_top[p], h = plot_h[p], ax = x0 + kAxisW;
-      text(img, plot.title, {ax, top - 16}, 0.42, {60, 60, 60});
+      text(img, plot.title, {ax, top - 18}, 0.42, {60, 60, 60});
       const auto to_y = [&](double v) { return top + h - static_cast<int>(std::clamp(v / plot.max_value, 0.0, 1.0) * h); };
       for (double t : plot.ticks) {
         cv::line(img, {ax - 4, to_y(t)}, {ax + bars_w, to_y(t)}, {225, 225, 225}, 1);
@@ -145,7 +145,8 @@ cv::Mat drawSummaryFigure(const std::vector<GroupStats>& all) {
               label_y = std::min(label_y, to_y(hi) - 4);
             }
             const std::string label = plot.bar_label(*it);
-            text(img, label, {x + (kBarW - textWidth(label, 0.32)) / 2, std::max(label_y, top - 2)}, 0.32);
+            // At 100 % the label sits between the plot title (top - 16) and the plot's top line.
+            text(img, label, {x + (kBarW - textWidth(label, 0.32)) / 2, label_y}, 0.32);
           }
           x += kBarW + kBarGap;
         }
