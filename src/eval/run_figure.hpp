@@ -1,7 +1,8 @@
 #pragma once
 // Top-down picture of one run: the house, navigable area, teach path and markers
 // (sim::drawTopDownMap), the executed trajectory coloured by the acting controller
-// (TANGO blue, RoboHop orange), the goal radius, and a success/failure banner.
+// (TANGO magenta, RoboHop brown), the success radius, and a banner with the outcome and
+// a legend of every mark (teach path, start markers, goal).
 #include <opencv2/core/mat.hpp>
 
 #include "eval/episode_runner.hpp"
@@ -13,6 +14,7 @@ namespace tango::eval {
 struct RunFigureBase {
   cv::Mat image;  // RGB
   sim::TopDownFrame frame;
+  bool has_alt_goal = false;  // the legend lists the alt-goal ring
 };
 RunFigureBase makeRunFigureBase(const World& world, const sim::Episode& episode);
 

@@ -127,6 +127,17 @@ void drawEpisodeOverlay(cv::Mat& image, const TopDownFrame& frame, const Episode
   if (episode.alt_goal) cv::circle(image, frame.toPixel(episode.alt_goal->position), radius, kAltGoalColor, thick);
 }
 
+std::vector<LegendItem> episodeOverlayLegend(bool alt_goal) {
+  using Mark = LegendItem::Mark;
+  std::vector<LegendItem> items{{"teach path", kPathColor, Mark::kLine},
+                                {"start: full (teach start)", kStartColor, Mark::kDot},
+                                {"hard (~5 m)", kHardColor, Mark::kDot},
+                                {"easy (~3 m)", kEasyColor, Mark::kDot},
+                                {"goal (last teach pose)", kGoalColor, Mark::kDot}};
+  if (alt_goal) items.push_back({"alt goal", kAltGoalColor, Mark::kRing});
+  return items;
+}
+
 cv::Mat drawTopDownMap(const Scene& scene, const NavMesh& navmesh, const Renderer& renderer, const Episode* episode,
                        const TopDownOptions& options) {
   options.validate();

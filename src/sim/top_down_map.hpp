@@ -4,6 +4,8 @@
 // with its start (full), easy/hard starts, goal and alt goal marked.
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
+#include <string>
+#include <vector>
 
 #include "core/geometry.hpp"
 #include "sim/episode.hpp"
@@ -46,6 +48,17 @@ cv::Mat composeTopDown(const Scene& scene, const cv::Mat& rgb, const cv::Mat& in
 
 // Draws the teach path and the markers of `episode` onto `image` (RGB) in `frame`.
 void drawEpisodeOverlay(cv::Mat& image, const TopDownFrame& frame, const Episode& episode);
+
+// One entry of the legend of what drawEpisodeOverlay draws (colours RGB, as the image).
+struct LegendItem {
+  enum class Mark { kLine, kDot, kRing };
+  std::string label;
+  cv::Scalar rgb;
+  Mark mark = Mark::kLine;
+};
+// The overlay's legend: teach path, the three start markers, the goal and (with
+// `alt_goal`) the alternative goal, in that order.
+std::vector<LegendItem> episodeOverlayLegend(bool alt_goal);
 
 // The whole picture: frame around the scene, layers rendered and composed, episode drawn if given.
 cv::Mat drawTopDownMap(const Scene& scene, const NavMesh& navmesh, const Renderer& renderer, const Episode* episode,

@@ -61,6 +61,13 @@ TEST(DrawTopDownMap, DrawsTheEpisode) {
   EXPECT_EQ(start, cv::Vec3b(0, 170, 0));
   const cv::Vec3b goal = drawn.at<cv::Vec3b>(f.toPixel(episodes.front().goal_position));
   EXPECT_EQ(goal, cv::Vec3b(220, 0, 0));
+  // The legend names those colours: teach path, three starts, goal (+ alt goal).
+  const auto legend = episodeOverlayLegend(false);
+  ASSERT_EQ(legend.size(), 5u);
+  EXPECT_EQ(legend[1].label, "start: full (teach start)");
+  EXPECT_EQ(legend[1].rgb, cv::Scalar(start[0], start[1], start[2]));
+  EXPECT_EQ(legend[4].rgb, cv::Scalar(goal[0], goal[1], goal[2]));
+  EXPECT_EQ(episodeOverlayLegend(true).back().label, "alt goal");
   cv::Mat diff;
   cv::absdiff(plain, drawn, diff);
   EXPECT_GT(cv::countNonZero(diff.reshape(1)), 100);
