@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "eval/evaluation.hpp"
+#include "eval/record_selection.hpp"
 #include "eval/report.hpp"
 #include "eval/results_store.hpp"
 #include "scene_dataset_options.hpp"
@@ -26,11 +27,12 @@ struct EvalOptions {
   int episodes_per_house = 3;
   std::uint64_t seed = 0;
   std::vector<std::string> controllers, goal_sources, difficulties, goals, overrides;
-  std::optional<int> max_steps, threads, record;
+  std::optional<int> max_steps, threads;
+  std::optional<std::string> record;  // failures | ID,... | N
   std::optional<double> success_distance;
   std::optional<std::string> perception;
   std::string episode_list, shard;  // --episodes ID,...|@file; --shard I/N
-  bool no_pictures = false, quiet = false;
+  bool no_pictures = false, trajectories = false, quiet = false;
 };
 
 void runEval(const EvalOptions& o) {
@@ -46,7 +48,13 @@ void runEval(const EvalOptions& o) {
   if (!o.goals.empty()) config.goals = o.goals;
   if (o.max_steps) config.max_steps = *o.max_steps;
   if (o.threads) config.threads = *o.threads;
-  if (o.record) config.record_episodes = *o.record;
+  if (o.record) {
+    const eval::RecordSelection r = eval::parseRecordSelection(*o.record);
+    config.record_episodes = r.first_episodes;
+    config.record_ids = r.episodes;
+    config.record_failures = r.failures;
+  }
+  if (o.trajectories) config.trajectories = true;
   if (o.success_distance) config.success_distance_m = *o.success_distance;
   if (o.no_pictures) config.pictures = false;
   if (!generate) config.scenes_root = o.scenes.scenes_root;
@@ -101,7 +109,9 @@ const CommandRegistrar kRegistrar("eval", [](CLI::App& app) {
   eval->add_option("--threads", o->threads, "worker threads (0 = all cores)");
   eval->add_option("--episodes", o->episode_list, "run only these episodes: ID,ID,... or @FILE (one id a line)");
   eval->add_option("--shard", o->shard, "run shard I of N (0 <= I < N; whole scenes; its own --out folder)");
-  eval->add_option("--record", o->record, "record step panels + MP4 for the first N episodes");
+  eval->add_option("--record", o->record,
+                   "step panels + MP4 for: N (the first N episodes), ID,ID,... (these episodes) or failures");
+  eval->add_flag("--trajectories", o->trajectories, "write each run's per-step CSV to OUT/trajectories/");
   eval->add_option("--config", o->config_file, "YAML config (e.g. configs/tango.yaml)");
   eval->add_option("--set", o->overrides, "override a setting: key=value (e.g. tango.kp=0.3)");
   eval->add_flag("--no-pictures", o->no_pictures, "skip the per-run top-down pictures");

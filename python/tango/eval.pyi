@@ -21,6 +21,9 @@ class EvalConfig:
     scenes_root: str
     pictures: bool
     record_episodes: int
+    record_ids: list[str]
+    record_failures: bool
+    trajectories: bool
     perception_preset: str
     perception: tango.perception.PerceptionConfig
     tango: tango.control.TangoControllerConfig

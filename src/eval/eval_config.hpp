@@ -25,6 +25,9 @@ struct EvalConfig {
                                     // ("" = the one dataset.json names)
   bool pictures = true;             // per-run top-down PNG with the trajectory
   int record_episodes = 0;          // record per-step panels + MP4 for this many episodes
+  std::vector<std::string> record_ids;  // ... and for these episodes (ids)
+  bool record_failures = false;     // ... and for every run that does not succeed (run again to record it)
+  bool trajectories = false;        // per-step CSV of every run (trajectory_csv.hpp)
   std::string perception_preset = "classical";  // no-gt back-ends: gt | classical | dnn
   perception::PerceptionConfig perception = perception::perceptionPreset("classical");  // after the preset
   control::TangoControllerConfig tango;
@@ -47,6 +50,9 @@ struct EvalConfig {
     v("scenes_root", scenes_root, "mesh/HM3D datasets: folder holding their scenes (empty = as dataset.json says)");
     v("pictures", pictures, "write a top-down picture per run");
     v("record_episodes", record_episodes, "record step panels and an MP4 for this many episodes");
+    v("record_ids", record_ids, "record step panels and an MP4 for the runs of these episodes");
+    v("record_failures", record_failures, "record step panels and an MP4 for every run that fails");
+    v("trajectories", trajectories, "write each run's per-step trajectory CSV");
     v("perception_preset", perception_preset, "no-gt perception preset: gt, classical or dnn");
     v("perception", perception, "no-gt perception back-ends (edits the preset)");
     v("tango", tango, "TANGO controller (spec §11)");

@@ -20,6 +20,7 @@
 #include "eval/episode_runner.hpp"
 #include "eval/error_retry.hpp"
 #include "eval/provenance_check.hpp"
+#include "eval/record_selection.hpp"
 #include "eval/recorder.hpp"
 #include "eval/report.hpp"
 #include "eval/results_store.hpp"
@@ -105,7 +106,12 @@ EvalSummary evaluateDataset(const fs::path& dataset_dir, const fs::path& out_dir
   const bool needs_teach = std::any_of(config.goal_sources.begin(), config.goal_sources.end(),
                                        [](const std::string& s) { return s != "gt-metric"; });
   ProgressBar bar(static_cast<std::size_t>(todo), "eval", show_progress);
-  std::atomic<int> done{0}, successes{0}, recorded{0};
+  std::atomic<int> done{0}, successes{0};
+  // Recorded: the dataset's first record_episodes episodes (by their place in the dataset,
+  // so a resumed or sharded evaluation records the same ones), record_ids, and failures.
+  const RecordSelection recording = recordSelectionOf(config);
+  std::map<std::string, int> episode_rank;
+  for (const auto& name : index.episodes) episode_rank.emplace(name, static_cast<int>(episode_rank.size()));
   std::atomic<bool> stop{false};
   std::mutex first_error_mutex;
   std::string first_error;
@@ -125,13 +131,16 @@ EvalSummary evaluateDataset(const fs::path& dataset_dir, const fs::path& out_dir
           needs_teach ? sim::loadTeachImages(dataset_dir / ep.id, ep) : std::vector<Observation>{};
       EpisodeRunner runner(*world, ep, teach, config);
       std::optional<RunFigureBase> figure;
-      const bool record = recorded.fetch_add(1) < config.record_episodes;
+      const bool record = recording.recordsUpfront(ep.id, episode_rank.at(ep.id));
+      const auto recorderFor = [&](const RunKey& key) {
+        return std::make_unique<EpisodeRecorder>(out_dir / "recordings" / ep.id / runName(key));
+      };
       for (const auto& key : keys) {
         if (stop) return;
         RunTrace trace;
         std::unique_ptr<EpisodeRecorder> recorder;
         if (record) {
-          recorder = std::make_unique<EpisodeRecorder>(out_dir / "recordings" / ep.id / runName(key));
+          recorder = recorderFor(key);
           trace.recorder = recorder.get();
         }
         EpisodeResult r = runner.run(key, &trace);
@@ -142,6 +151,17 @@ EvalSummary evaluateDataset(const fs::path& dataset_dir, const fs::path& out_dir
           if (first_error.empty()) first_error = fmt::format("{}: {}", key.str(), r.error);
         }
         if (recorder) recorder->finish();
+        if (!recorder && recording.failures && !r.success()) {
+          // The same run again with the recorder: runs are deterministic, so it is this run.
+          RunTrace again;
+          const auto failed = recorderFor(key);
+          again.recorder = failed.get();
+          const EpisodeResult rerun = runner.run(key, &again);
+          if (rerun.steps != r.steps || rerun.outcome != r.outcome)
+            spdlog::warn("{}: the recorded rerun differs from the run ({} vs {} steps)", key.str(), rerun.steps,
+                         r.steps);
+          failed->finish();
+        }
         if (config.pictures) {
           if (!figure) figure = makeRunFigureBase(*world, ep);
           writeImageAtomic(out_dir / "pictures" / ep.id / (runName(key) + ".png"), drawRunFigure(*figure, trace, r));

@@ -26,6 +26,9 @@ EvalConfig resultConfig(EvalConfig config) {
   config.scenes_root = defaults.scenes_root;
   config.pictures = defaults.pictures;
   config.record_episodes = defaults.record_episodes;
+  config.record_ids = defaults.record_ids;
+  config.record_failures = defaults.record_failures;
+  config.trajectories = defaults.trajectories;
   config.controllers = defaults.controllers;
   config.goal_sources = defaults.goal_sources;
   config.difficulties = defaults.difficulties;

@@ -27,7 +27,7 @@ struct Provenance {
 };
 
 // The config with every field that does not change a run's result reset to its default:
-// threads, pictures, recordings, where the scenes are, and the run-key lists (each run's
+// threads, pictures, recordings, trajectories, where the scenes are, and the run-key lists (each run's
 // key holds its controller, goal source, difficulty, goal kind and step budget). Two
 // folders whose configs agree here may be resumed into each other and merged.
 EvalConfig resultConfig(EvalConfig config);

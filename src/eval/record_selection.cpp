@@ -30,4 +30,8 @@ RecordSelection parseRecordSelection(const std::string& text) {
   return r;
 }
 
+RecordSelection recordSelectionOf(const EvalConfig& config) {
+  return {config.record_episodes, config.record_ids, config.record_failures};
+}
+
 }  // namespace tango::eval

@@ -1,11 +1,13 @@
 #pragma once
 // `tango eval --record failures|ID,...|N`: which runs get step panels and an MP4.
 //   N            every run of the dataset's first N episodes (config record_episodes)
-//   ID,ID,...    every run of these episodes
-//   failures     every run that did not succeed: it is run again with the recorder once it
+//   ID,ID,...    every run of these episodes (record_ids)
+//   failures     every run (record_failures) that did not succeed: it is run again with the recorder once it
 //                has failed (runs are deterministic, so the recording is of that run)
 #include <string>
 #include <vector>
+
+#include "eval/eval_config.hpp"
 
 namespace tango::eval {
 
@@ -20,5 +22,8 @@ struct RecordSelection {
 
 // tango::Error on an empty text, a negative N or a repeated id.
 RecordSelection parseRecordSelection(const std::string& text);
+
+// The config's record_episodes, record_ids and record_failures as one selection.
+RecordSelection recordSelectionOf(const EvalConfig& config);
 
 }  // namespace tango::eval

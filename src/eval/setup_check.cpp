@@ -51,6 +51,9 @@ void checkEvalSetup(const EvalConfig& config, const fs::path& dataset_dir, const
                     const RunSelection& selection) {
   config.validate();
   selection.requireKnown(index.episodes);
+  for (const auto& id : config.record_ids)
+    require(std::find(index.episodes.begin(), index.episodes.end(), id) != index.episodes.end(),
+            "--record: '{}' is not an episode of the dataset (see its dataset.json)", id);
   const fs::path scenes_root = sim::datasetScenesRoot(dataset_dir, index, config.scenes_root);
   const bool no_gt = std::find(config.goal_sources.begin(), config.goal_sources.end(), "no-gt") !=
                      config.goal_sources.end();

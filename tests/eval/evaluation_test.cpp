@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
@@ -77,6 +78,44 @@ TEST(Evaluation, MalformedDatasetsAndConfigsAreErrors) {
   EXPECT_THROW(loadEvalConfig("", {"no_such_key=1"}), Error);
   test::writeBytes(dir / "bad.yaml", "goal_sources: [gt-metric\n");
   EXPECT_THROW(loadEvalConfig((dir / "bad.yaml").string(), {}), Error);
+}
+
+}  // namespace
+}  // namespace tango::eval
+
+namespace tango::eval {
+namespace {
+
+TEST(Evaluation, RecordsFailuresAndChosenEpisodes) {
+  const auto dir = test::tempDir("record");
+  EvalConfig c = test::shortRunConfig({"gt-metric"}, 40);
+  c.record_failures = true;
+  evaluateDataset(dataset(), dir / "failures", c, false);
+  int failed = 0;
+  for (const auto& r : readResults(dir / "failures/results.jsonl")) {
+    const fs::path rec = dir / "failures/recordings" / r.key.episode_id /
+                         fmt::format("{}_{}_{}_{}_{}", r.key.controller, r.key.goal_source, r.key.difficulty,
+                                     r.key.goals, r.key.max_steps);
+    EXPECT_EQ(fs::exists(rec / "episode.mp4"), !r.success()) << rec;
+    if (!r.success()) {
+      EXPECT_TRUE(fs::exists(rec / "frames/0000.png")) << rec;
+    }
+    failed += r.success() ? 0 : 1;
+  }
+  EXPECT_GT(failed, 0);  // 40 steps are too few for some of these runs: the test records something
+
+  EvalConfig ids = test::shortRunConfig({"gt-metric"}, 20);
+  const auto results = readResults(dir / "failures/results.jsonl");
+  ids.record_ids = {results.front().key.episode_id};
+  evaluateDataset(dataset(), dir / "ids", ids, false);
+  std::size_t recorded = 0;
+  for (const auto& e : fs::directory_iterator(dir / "ids/recordings")) {
+    EXPECT_EQ(e.path().filename(), ids.record_ids[0]);
+    recorded += static_cast<std::size_t>(std::distance(fs::directory_iterator(e.path()), fs::directory_iterator()));
+  }
+  EXPECT_EQ(recorded, 2u);  // both controllers' runs of that episode
+  ids.record_ids = {"not-an-episode"};
+  EXPECT_THROW(evaluateDataset(dataset(), dir / "bad", ids, false), Error);
 }
 
 }  // namespace
