@@ -4,9 +4,10 @@
 
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
+#include <optional>
 
 #include "core/error.hpp"
+#include "eval/video_writer.hpp"
 #include "sim/observation_panel.hpp"
 
 namespace tango::eval {
@@ -78,7 +79,7 @@ cv::Mat composeStepPanel(const StepPanelInputs& in) {
 }
 
 struct EpisodeRecorder::Video {
-  cv::VideoWriter writer;
+  std::optional<Mp4Writer> writer;  // opened at the first panel (its size)
 };
 
 EpisodeRecorder::EpisodeRecorder(std::filesystem::path dir, double fps)
@@ -90,18 +91,14 @@ EpisodeRecorder::~EpisodeRecorder() = default;
 
 void EpisodeRecorder::add(const cv::Mat& panel) {
   require(panel.type() == CV_8UC3, "recorder: panel must be CV_8UC3 BGR");
-  if (frames_ == 0) {
-    video_->writer.open((out_.path() / "episode.mp4").string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps_,
-                        panel.size());
-    require(video_->writer.isOpened(), "cannot open an mp4v video writer in '{}'", out_.path().string());
-  }
+  if (frames_ == 0) video_->writer.emplace(out_.path() / "episode.mp4", fps_, panel.size());
   writeImageAtomic(out_.path() / "frames" / fmt::format("{:04d}.png", frames_), panel);
-  video_->writer.write(panel);
+  video_->writer->write(panel);
   ++frames_;
 }
 
 void EpisodeRecorder::finish() {
-  video_->writer.release();
+  if (video_->writer) video_->writer->close();
   out_.commit();
 }
 

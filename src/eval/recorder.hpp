@@ -1,8 +1,8 @@
 #pragma once
 // Per-step panels like the reference's plots (RGB, segments, goal mask, traversable
 // mask, BEV cost map with the planned path), written as PNG frames and an MP4
-// (OpenCV VideoWriter, mp4v). Frames go to a temporary folder that is moved into place
-// by finish(); an episode that throws leaves nothing half-written.
+// (H.264 where OpenCV can write it, video_writer.hpp). Frames go to a temporary folder
+// that is moved into place by finish(); an episode that throws leaves nothing half-written.
 #include <filesystem>
 #include <memory>
 #include <opencv2/core/mat.hpp>

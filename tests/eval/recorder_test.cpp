@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "eval/video_writer.hpp"
 #include "test_util.hpp"
 
 namespace tango::eval {
@@ -49,6 +50,9 @@ TEST(Recorder, WritesFramesAndReadableVideo) {
   int n = 0;
   while (cap.read(frame)) ++n;
   EXPECT_EQ(n, 4);
+  // H.264, which browsers play (this build's OpenCV writes it: video_writer_test.cpp).
+  const std::string fourcc = videoFourcc(dir / "ep" / "episode.mp4");
+  EXPECT_TRUE(fourcc == "avc1" || fourcc == "h264") << fourcc;
 }
 
 TEST(Recorder, NothingLeftWithoutFinish) {
