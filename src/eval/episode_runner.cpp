@@ -237,9 +237,30 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
 
     const control::ControlOutput out = tango ? tango_controller->step(input) : robohop_controller->step(input);
     if (tango && out.acting == control::ActingController::kRoboHop) ++fallback_steps;
-    if (trace) trace->acting.push_back(out.acting);
+    const topomap::LocalizeResult* localized = topological ? &topological->lastLocalization() : nullptr;
+    if (trace) {
+      trace->acting.push_back(out.acting);
+      TrajectoryStep& ts = trace->steps.emplace_back();
+      ts.pose = agent.pose();
+      ts.forward_m = out.command.v_m;
+      ts.turn_rad = out.command.yaw_rad;
+      ts.controller = control::toString(out.acting);
+      if (localized) {
+        ts.localization = topomap::localizeStatusName(localized->status);
+        ts.teach_image = localized->image;  // the estimate (kept from the last match while lost)
+      }
+    }
     if (trace && trace->recorder) {
-      StepPanelInputs panel{obs.rgb, segment_ids, goal_mask.costs, input.traversable, cv::Mat(), ""};
+      StepPanelInputs panel;
+      panel.rgb = obs.rgb;
+      panel.instances = segment_ids;
+      panel.goal_mask = goal_mask.costs;
+      panel.traversable = input.traversable;
+      if (localized) {
+        panel.teach_rgb = teach_.at(static_cast<std::size_t>(localized->image)).rgb;
+        panel.teach_caption = fmt::format("localised: teach image {}", localized->image);
+        panel.lost = localized->lost();
+      }
       if (tango && out.tango.bev.free.data) {
         cv::cvtColor(control::renderControlDebug(out, tango_config.bev, 3), panel.controller, cv::COLOR_RGB2BGR);
       }
@@ -248,6 +269,7 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
     }
     const sim::StepResult moved = agent.apply(out.command);
     result.collisions += moved.collided ? 1 : 0;
+    if (trace) trace->steps.back().collided = moved.collided;
     positions.push_back(agent.pose().position);
     ++result.steps;
   }
@@ -258,6 +280,7 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
   if (trace) {
     trace->positions = std::move(positions);
     trace->goal_position = goal.position;
+    trace->final_pose = agent.pose();
   }
   return result;
 }

@@ -11,6 +11,7 @@
 #include "control/control_types.hpp"
 #include "eval/episode_result.hpp"
 #include "eval/eval_config.hpp"
+#include "eval/trajectory_csv.hpp"
 #include "eval/world.hpp"
 #include "topomap/topo_map.hpp"
 
@@ -23,6 +24,8 @@ struct RunTrace {
   std::vector<Vec3d> positions;                     // before each step, then the final one
   std::vector<control::ActingController> acting;    // per step
   Vec3d goal_position = Vec3d::Zero();
+  std::vector<TrajectoryStep> steps;                // per step (trajectory CSV)
+  Pose final_pose;                                  // after the last step
   EpisodeRecorder* recorder = nullptr;              // per-step panels when set
 };
 

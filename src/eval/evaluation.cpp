@@ -162,6 +162,8 @@ EvalSummary evaluateDataset(const fs::path& dataset_dir, const fs::path& out_dir
                          r.steps);
           failed->finish();
         }
+        if (config.trajectories)
+          writeTrajectoryCsv(out_dir / "trajectories" / ep.id / (runName(key) + ".csv"), trace.steps, trace.final_pose);
         if (config.pictures) {
           if (!figure) figure = makeRunFigureBase(*world, ep);
           writeImageAtomic(out_dir / "pictures" / ep.id / (runName(key) + ".png"), drawRunFigure(*figure, trace, r));

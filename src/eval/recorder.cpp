@@ -25,6 +25,15 @@ cv::Mat tile(const cv::Mat& bgr, cv::Size size, const std::string& title) {
   return out;
 }
 
+// The teach image as BGR, or nothing.
+cv::Mat localisedTeach(const StepPanelInputs& in) {
+  if (in.teach_rgb.empty()) return {};
+  require(in.teach_rgb.type() == CV_8UC3, "step panel: teach image must be CV_8UC3 RGB");
+  cv::Mat bgr;
+  cv::cvtColor(in.teach_rgb, bgr, cv::COLOR_RGB2BGR);
+  return bgr;
+}
+
 }  // namespace
 
 cv::Mat colorizeGoalMask(const cv::Mat& goal_mask) {
@@ -67,14 +76,21 @@ cv::Mat composeStepPanel(const StepPanelInputs& in) {
                             tile(trav, size, "traversable"),
                             // The controller picture carries its own caption (acting controller, command).
                             tile(in.controller, size, in.controller.empty() ? "controller" : ""),
-                            tile(cv::Mat(), size, "")};
+                            tile(localisedTeach(in), size, in.teach_caption)};
   cv::Mat top, bottom, panel;
   cv::hconcat(std::vector<cv::Mat>{tiles[0], tiles[1], tiles[2]}, top);
   cv::hconcat(std::vector<cv::Mat>{tiles[3], tiles[4], tiles[5]}, bottom);
   cv::vconcat(top, bottom, panel);
-  // The sixth tile holds the caption.
-  cv::putText(panel, in.caption, {2 * size.width + 6, size.height + 30}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
-              {255, 255, 255}, 1, cv::LINE_AA);
+  // The sixth tile also holds the step caption (on a dark strip at its foot) and the lost flag.
+  const cv::Rect strip(2 * size.width, 2 * size.height - 22, size.width, 22);
+  panel(strip).setTo(cv::Scalar(40, 40, 40));
+  cv::putText(panel, in.caption, {strip.x + 6, strip.y + 16}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {255, 255, 255}, 1,
+              cv::LINE_AA);
+  if (in.lost) {
+    const cv::Point at{3 * size.width - 58, size.height + 44};  // below the teach caption
+    cv::rectangle(panel, {at.x - 6, at.y - 18}, {at.x + 50, at.y + 6}, {0, 0, 200}, cv::FILLED);
+    cv::putText(panel, "LOST", at, cv::FONT_HERSHEY_SIMPLEX, 0.55, {255, 255, 255}, 1, cv::LINE_AA);
+  }
   return panel;
 }
 

@@ -19,9 +19,13 @@ struct StepPanelInputs {
   cv::Mat traversable;  // CV_8UC1 0/1; may be empty
   cv::Mat controller;   // CV_8UC3 BGR controller picture (BEV, path); may be empty
   std::string caption;  // e.g. "step 42  tango  v=0.05 yaw=+3.1°"
+  cv::Mat teach_rgb;    // CV_8UC3 RGB teach image the localiser places the robot at; may be empty
+  std::string teach_caption;  // e.g. "localised: teach image 12"
+  bool lost = false;          // the localiser lost track this step (drawn as a red LOST flag)
 };
 
-// One BGR panel: a 3×2 grid of tiles at the RGB size, with captions.
+// One BGR panel: a 3×2 grid of tiles at the RGB size, with captions; the sixth tile shows
+// the localised teach image (when given) under the step caption, and LOST when lost.
 cv::Mat composeStepPanel(const StepPanelInputs& inputs);
 
 // Colour-maps a goal mask: low cost bright, >= 99 grey. BGR.

@@ -6,6 +6,16 @@
 
 namespace tango::topomap {
 
+const char* localizeStatusName(LocalizeStatus status) {
+  switch (status) {
+    case LocalizeStatus::kLocalized: return "localized";
+    case LocalizeStatus::kRelocalized: return "relocalized";
+    case LocalizeStatus::kLost: return "lost";
+    case LocalizeStatus::kNoSegments: return "no-segments";
+  }
+  return "lost";
+}
+
 void LocalizerConfig::validate() const {
   require(loc_radius >= 1, "localizer.loc_radius = {}: expected >= 1", loc_radius);
   require(reloc_rad_add >= 0, "localizer.reloc_rad_add = {}: expected >= 0", reloc_rad_add);

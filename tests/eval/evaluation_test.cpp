@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <filesystem>
 #include <fmt/format.h>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
 #include "eval/results_store.hpp"
+#include "eval/trajectory_csv.hpp"
 #include "sim/dataset_maker.hpp"
 #include "results_test_util.hpp"
 #include "test_util.hpp"
@@ -116,6 +118,43 @@ TEST(Evaluation, RecordsFailuresAndChosenEpisodes) {
   EXPECT_EQ(recorded, 2u);  // both controllers' runs of that episode
   ids.record_ids = {"not-an-episode"};
   EXPECT_THROW(evaluateDataset(dataset(), dir / "bad", ids, false), Error);
+}
+
+}  // namespace
+}  // namespace tango::eval
+
+namespace tango::eval {
+namespace {
+
+TEST(Evaluation, TrajectoriesFollowTheRun) {
+  const auto dir = test::tempDir("trajectories");
+  EvalConfig c = test::shortRunConfig({"gt-metric"}, 30);
+  c.controllers = {"tango"};
+  c.trajectories = true;
+  evaluateDataset(dataset(), dir / "ev", c, false);
+  const auto results = readResults(dir / "ev/results.jsonl");
+  ASSERT_FALSE(results.empty());
+  for (const auto& r : results) {
+    const fs::path csv = dir / "ev/trajectories" / r.key.episode_id / "tango_gt-metric_easy_teach_30.csv";
+    const std::string text = test::readBytes(csv);
+    ASSERT_EQ(text.rfind(kTrajectoryCsvHeader, 0), 0u) << csv;
+    // Header, one row per step, the final pose.
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), r.steps + 2) << csv;
+    int collided = 0;
+    std::istringstream in(text);
+    std::string line;
+    std::getline(in, line);
+    for (int i = 0; i < r.steps && std::getline(in, line); ++i) {
+      std::vector<std::string> cells;
+      std::stringstream ss(line);
+      for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+      ASSERT_GE(cells.size(), 9u) << line;
+      EXPECT_EQ(cells[0], std::to_string(i));
+      collided += cells[7] == "1" ? 1 : 0;
+      EXPECT_TRUE(cells[8] == "tango" || cells[8] == "robohop") << line;
+    }
+    EXPECT_EQ(collided, r.collisions) << csv;  // the CSV's collided column is the count's source
+  }
 }
 
 }  // namespace

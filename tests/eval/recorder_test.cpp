@@ -36,6 +36,26 @@ TEST(Recorder, PanelIsThreeByTwoTiles) {
   EXPECT_THROW(composeStepPanel(bad), Error);
 }
 
+TEST(Recorder, SixthTileShowsTheLocalisedTeachImageAndTheLostFlag) {
+  StepPanelInputs in = makeInputs();
+  const cv::Size size(160, 120);  // big enough for the flag
+  in.rgb = cv::Mat(size, CV_8UC3, cv::Scalar(10, 200, 30));
+  in.instances = cv::Mat();
+  in.goal_mask = cv::Mat();
+  in.traversable = cv::Mat();
+  in.teach_rgb = cv::Mat(size, CV_8UC3, cv::Scalar(200, 20, 40));  // RGB
+  in.teach_caption = "localised: teach image 7";
+  const cv::Mat found = composeStepPanel(in);
+  const cv::Point middle(2 * size.width + size.width / 2, size.height + size.height / 2);
+  EXPECT_EQ(found.at<cv::Vec3b>(middle), cv::Vec3b(40, 20, 200));  // the teach image, BGR
+  const cv::Point flag(3 * size.width - 10, size.height + 48);      // inside the LOST box, off its text
+  EXPECT_EQ(found.at<cv::Vec3b>(flag), cv::Vec3b(40, 20, 200));     // not lost: no flag
+  in.lost = true;
+  EXPECT_EQ(composeStepPanel(in).at<cv::Vec3b>(flag), cv::Vec3b(0, 0, 200));  // red flag
+  in.teach_rgb = cv::Mat(size, CV_8UC1);
+  EXPECT_THROW(composeStepPanel(in), Error);
+}
+
 TEST(Recorder, WritesFramesAndReadableVideo) {
   const auto dir = test::tempDir("rec");
   {
