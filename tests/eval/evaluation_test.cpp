@@ -82,11 +82,6 @@ TEST(Evaluation, MalformedDatasetsAndConfigsAreErrors) {
   EXPECT_THROW(loadEvalConfig((dir / "bad.yaml").string(), {}), Error);
 }
 
-}  // namespace
-}  // namespace tango::eval
-
-namespace tango::eval {
-namespace {
 
 TEST(Evaluation, RecordsFailuresAndChosenEpisodes) {
   const auto dir = test::tempDir("record");
@@ -120,11 +115,6 @@ TEST(Evaluation, RecordsFailuresAndChosenEpisodes) {
   EXPECT_THROW(evaluateDataset(dataset(), dir / "bad", ids, false), Error);
 }
 
-}  // namespace
-}  // namespace tango::eval
-
-namespace tango::eval {
-namespace {
 
 TEST(Evaluation, TrajectoriesFollowTheRun) {
   const auto dir = test::tempDir("trajectories");
