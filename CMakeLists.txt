@@ -46,6 +46,7 @@ endif()
 include(cmake/Sanitize.cmake)
 
 include(cmake/TangoStage.cmake)
+include(cmake/TangoVersion.cmake)
 add_subdirectory(src)
 add_subdirectory(apps/tango)
 

@@ -17,6 +17,7 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest
   python3-onnx                           # only to generate tiny ONNX test models
   clang libclang-rt-14-dev               # make check-sanitize / make fuzz: ASan, UBSan, libFuzzer runtimes
+  slurm-wlm munge                        # only for tests/cluster/slurm_test.sh: a one-node Slurm cluster
 )
 
 missing=()

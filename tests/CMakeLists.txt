@@ -21,6 +21,10 @@ if(TANGO_WITH_SIM)
   add_test(NAME kill_resume
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.py --tango $<TARGET_FILE:tango> --kills 10)
   set_tests_properties(bad_input_sweep kill_resume PROPERTIES TIMEOUT 1200 PROCESSORS 2 LABELS cli)
+  # A real single-node Slurm cluster runs a sharded evaluation (tests/cluster/slurm_test.sh,
+  # docs/cluster.md). It needs root to start the daemons and skips (exit 77) otherwise.
+  add_test(NAME cluster.slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:tango>)
+  set_tests_properties(cluster.slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 420 LABELS cli)
 else()
   # The robot build's commands only (the others need the simulator to make their fixtures).
   tango_add_test_suite(apps DEPS tango::nav nlohmann_json::nlohmann_json

@@ -21,6 +21,9 @@ class EvalConfig:
     scenes_root: str
     pictures: bool
     record_episodes: int
+    record_ids: list[str]
+    record_failures: bool
+    trajectories: bool
     perception_preset: str
     perception: tango.perception.PerceptionConfig
     tango: tango.control.TangoControllerConfig
@@ -116,7 +119,7 @@ class EvalSummary:
     @property
     def wall_time_s(self) -> float: ...
 
-def evaluate_dataset(dataset_dir: PathLike[str], out_dir: PathLike[str], config: tango.eval.EvalConfig, progress: bool = ..., stop_after: int = ...) -> tango.eval.EvalSummary: ...
+def evaluate_dataset(dataset_dir: PathLike[str], out_dir: PathLike[str], config: tango.eval.EvalConfig, progress: bool = ..., stop_after: int = ..., episodes: list[str] = ..., shard: str = ...) -> tango.eval.EvalSummary: ...
 
 class NavMeshOracle:
     """gt-metric geodesics on a navmesh to a goal, memoised on a 2 cm grid."""

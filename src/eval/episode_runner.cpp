@@ -166,13 +166,26 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
     const nav::NavStep s = navigator.step(frame);
     lost_steps += s.goal.lost ? 1 : 0;
     if (tango && s.control.acting == control::ActingController::kRoboHop) ++fallback_steps;
-    if (trace) trace->acting.push_back(s.control.acting);
+    // The localiser's estimate (topological source only; kept from the last match while lost).
+    const std::optional<int> teach_image = no_gt ? s.image : std::nullopt;
+    if (trace) {
+      trace->acting.push_back(s.control.acting);
+      TrajectoryStep& ts = trace->steps.emplace_back();
+      ts.pose = agent.pose();
+      ts.forward_m = s.displacement.v_m;
+      ts.turn_rad = s.displacement.yaw_rad;
+      ts.controller = control::toString(s.control.acting);
+      if (no_gt) ts.localization = enumName(s.localization);
+      ts.teach_image = teach_image;
+    }
     if (trace && trace->recorder)
       trace->recorder->add(nav::navStepPanel(
           s, obs.rgb, no_gt ? cv::Mat() : obs.instances, bev,
-          fmt::format("step {} {} d={:.2f}m", step, control::toString(s.control.acting), d)));
+          fmt::format("step {} {} d={:.2f}m", step, control::toString(s.control.acting), d),
+          teach_image ? teach_.at(static_cast<std::size_t>(*teach_image)).rgb : cv::Mat()));
     const sim::StepResult moved = agent.apply(s.displacement);
     result.collisions += moved.collided ? 1 : 0;
+    if (trace) trace->steps.back().collided = moved.collided;
     positions.push_back(agent.pose().position);
     poses.push_back(agent.pose());
     ++result.steps;
@@ -185,6 +198,7 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
     trace->positions = std::move(positions);
     trace->poses = std::move(poses);
     trace->goal_position = goal.position;
+    trace->final_pose = agent.pose();
   }
   return result;
 }

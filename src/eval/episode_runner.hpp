@@ -13,6 +13,7 @@
 #include "control/control_types.hpp"
 #include "eval/episode_result.hpp"
 #include "eval/eval_config.hpp"
+#include "eval/trajectory_csv.hpp"
 #include "eval/world.hpp"
 #include "nav/nav_map.hpp"
 
@@ -26,6 +27,8 @@ struct RunTrace {
   std::vector<Pose> poses;                          // the same with headings (to render the path again)
   std::vector<control::ActingController> acting;    // per step
   Vec3d goal_position = Vec3d::Zero();
+  std::vector<TrajectoryStep> steps;                // per step (trajectory CSV)
+  Pose final_pose;                                  // after the last step
   EpisodeRecorder* recorder = nullptr;              // per-step panels when set
 };
 

@@ -20,10 +20,14 @@
 #include "core/output_dir.hpp"
 #include "core/progress.hpp"
 #include "eval/episode_runner.hpp"
+#include "eval/error_retry.hpp"
+#include "eval/provenance_check.hpp"
+#include "eval/record_selection.hpp"
 #include "eval/recorder.hpp"
 #include "eval/report.hpp"
 #include "eval/results_store.hpp"
 #include "eval/run_figure.hpp"
+#include "eval/setup_check.hpp"
 #include "sim/dataset.hpp"
 
 namespace fs = std::filesystem;
@@ -57,17 +61,8 @@ void checkOrStoreConfig(const fs::path& out_dir, EvalConfig config) {
     EvalConfig stored;
     stored.perception = perception::perceptionPreset(config.perception_preset);
     loadYamlFile(stored, path.string());
-    // Threads, pictures and where the scenes are do not change results.
-    stored.threads = config.threads;
-    stored.scenes_root = config.scenes_root;
-    stored.pictures = config.pictures;
-    stored.record_episodes = config.record_episodes;
-    stored.controllers = config.controllers;
-    stored.goal_sources = config.goal_sources;
-    stored.difficulties = config.difficulties;
-    stored.goals = config.goals;
-    stored.max_steps = config.max_steps;  // part of every run's key
-    require(toJson(fieldsOf(stored)) == toJson(fieldsOf(config)),
+    // Threads, pictures, where the scenes are and the run-key lists do not change results.
+    require(resultConfigHash(stored) == resultConfigHash(config),
             "'{}' holds results of a different configuration (see {}): use another --out folder", out_dir.string(),
             path.string());
     return;
@@ -78,38 +73,51 @@ void checkOrStoreConfig(const fs::path& out_dir, EvalConfig config) {
 }  // namespace
 
 EvalSummary evaluateDataset(const fs::path& dataset_dir, const fs::path& out_dir, const EvalConfig& config,
-                            bool show_progress, int stop_after) {
+                            bool show_progress, int stop_after, const RunSelection& selection) {
   config.validate();
   const auto t0 = std::chrono::steady_clock::now();
   const sim::DatasetIndex index = sim::loadDatasetIndex(dataset_dir);
   require(!index.episodes.empty(), "dataset '{}' lists no episodes", dataset_dir.string());
+  checkEvalSetup(config, dataset_dir, index, selection);  // before anything is written
   claimOutputDir(out_dir, kEvalKind);
   // One writer per folder: a second eval on the same --out would write every run twice.
   const FileLock lock(out_dir / kEvalLockFile, fmt::format("results folder '{}'", out_dir.string()));
   removeStaleTemporariesBelow(out_dir);  // what earlier evaluations killed mid-write left
   checkOrStoreConfig(out_dir, config);
+  const int retried = dropErrorRuns(out_dir / "results.jsonl");
   ResultsStore store(out_dir / "results.jsonl");
+  const Provenance provenance = evalProvenance(config, dataset_dir);
+  requireResumable(store.results(), provenance, out_dir);
   const fs::path scenes_root = sim::datasetScenesRoot(dataset_dir, index, config.scenes_root);
 
-  // Episodes grouped by scene so each scene's world is built once.
-  std::map<std::string, std::vector<sim::Episode>> by_scene;
-  std::vector<std::string> scene_order;
-  EvalSummary summary;
-  std::map<std::string, int> episode_rank;
-  for (const auto& name : index.episodes) {
-    sim::Episode ep = sim::loadDatasetEpisode(dataset_dir, name, scenes_root);
-    episode_rank.emplace(ep.id, static_cast<int>(episode_rank.size()));
-    const std::string scene = ep.scene.describe();
-    if (!by_scene.count(scene)) scene_order.push_back(scene);
-    for (const auto& key : runKeysFor(ep, config)) {
-      ++summary.runs_total;
-      summary.runs_skipped += store.contains(key) ? 1 : 0;
-    }
-    by_scene[scene].push_back(std::move(ep));
+  // Episodes grouped by scene so each scene's world is built once; a shard takes whole scenes.
+  selection.requireKnown(index.episodes);
+  SceneGroups groups;
+  std::map<std::string, int> episode_rank;  // place in the dataset, by episode id
+  for (std::size_t i = 0; i < index.episodes.size(); ++i) {
+    if (!selection.wants(index.episodes[i])) continue;
+    sim::Episode ep = sim::loadDatasetEpisode(dataset_dir, index.episodes[i], scenes_root);
+    episode_rank.emplace(ep.id, static_cast<int>(i));
+    groups.add(std::move(ep));
   }
+  groups.keepShard(selection.shard, [&](const sim::Episode& ep) { return runKeysFor(ep, config).size(); });
+  const std::vector<std::string>& scene_order = groups.order;
+  const auto& by_scene = groups.episodes;
+  EvalSummary summary;
+  summary.runs_retried = retried;
+  for (const auto& scene : scene_order)
+    for (const auto& ep : by_scene.at(scene))
+      for (const auto& key : runKeysFor(ep, config)) {
+        ++summary.runs_total;
+        summary.runs_skipped += store.contains(key) ? 1 : 0;
+      }
+  if (selection.shard.count > 1) checkOrStoreShardFile(out_dir, selection.shard, summary.runs_total);
   const int todo = summary.runs_total - summary.runs_skipped;
   ProgressBar bar(static_cast<std::size_t>(todo), "eval", show_progress);
   std::atomic<int> done{0}, successes{0};
+  // Recorded: the dataset's first record_episodes episodes (by their place in the dataset,
+  // so a resumed or sharded evaluation records the same ones), record_ids, and failures.
+  const RecordSelection recording = recordSelectionOf(config);
   std::atomic<bool> stop{false};
   std::mutex first_error_mutex;
   std::string first_error;
@@ -130,23 +138,39 @@ EvalSummary evaluateDataset(const fs::path& dataset_dir, const fs::path& out_dir
       const std::vector<Observation> teach = sim::loadTeachImages(dataset_dir / ep.id, ep);
       EpisodeRunner runner(*world, ep, teach, config);
       std::optional<RunFigureBase> figure;
-      // The first record_episodes episodes of the dataset (not the first ones this process
-      // reaches), so a resumed evaluation records the same episodes.
-      const bool record = episode_rank.at(ep.id) < config.record_episodes;
+      const bool record = recording.recordsUpfront(ep.id, episode_rank.at(ep.id));
+      const auto recorderFor = [&](const RunKey& key) {
+        return std::make_unique<EpisodeRecorder>(pathInside(out_dir / "recordings", fs::path(ep.id) / runName(key)));
+      };
       for (const auto& key : keys) {
         if (stop) return;
         RunTrace trace;
         std::unique_ptr<EpisodeRecorder> recorder;
         if (record) {
-          recorder = std::make_unique<EpisodeRecorder>(pathInside(out_dir / "recordings", fs::path(ep.id) / runName(key)));
+          recorder = recorderFor(key);
           trace.recorder = recorder.get();
         }
-        const EpisodeResult r = runner.run(key, &trace);
+        EpisodeResult r = runner.run(key, &trace);
+        r.provenance = provenance;
+        r.provenance.backends = backendsFor(config, key.goal_source);
         if (r.outcome == Outcome::kError) {
           std::lock_guard lock(first_error_mutex);
           if (first_error.empty()) first_error = fmt::format("{}: {}", key.str(), r.error);
         }
         if (recorder) recorder->finish();
+        if (!recorder && recording.failures && !r.success()) {
+          // The same run again with the recorder: runs are deterministic, so it is this run.
+          RunTrace again;
+          const auto failed = recorderFor(key);
+          again.recorder = failed.get();
+          const EpisodeResult rerun = runner.run(key, &again);
+          if (rerun.steps != r.steps || rerun.outcome != r.outcome)
+            spdlog::warn("{}: the recorded rerun differs from the run ({} vs {} steps)", key.str(), rerun.steps,
+                         r.steps);
+          failed->finish();
+        }
+        if (config.trajectories)
+          writeTrajectoryCsv(pathInside(out_dir / "trajectories", fs::path(ep.id) / (runName(key) + ".csv")), trace.steps, trace.final_pose);
         if (config.pictures) {
           if (!figure) figure = makeRunFigureBase(*world, ep);
           writeImageAtomic(pathInside(out_dir / "pictures", fs::path(ep.id) / (runName(key) + ".png")),

@@ -1,6 +1,6 @@
 #pragma once
 // Per-step panels (nav/step_panel.hpp) written as PNG frames and an MP4
-// (OpenCV VideoWriter, mp4v). Frames go to a temporary folder that is moved into place
+// (H.264 where OpenCV can write it, video_writer.hpp). Frames go to a temporary folder that is moved into place
 // by finish(); an episode that throws leaves nothing half-written.
 #include <filesystem>
 #include <memory>

@@ -7,13 +7,17 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fmt/format.h>
 #include <functional>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
 #include "core/file_lock.hpp"
 #include "eval/results_store.hpp"
+#include "eval/trajectory_csv.hpp"
 #include "sim/dataset_maker.hpp"
+#include "results_test_util.hpp"
 #include "test_util.hpp"
 
 namespace tango::eval {
@@ -22,40 +26,13 @@ namespace fs = std::filesystem;
 
 // One small dataset for the whole suite: 2 houses x 1 episode.
 const fs::path& dataset() {
-  static const fs::path dir = [] {
-    const fs::path d = test::processFixtureDir("eval_dataset") / "dataset";
-    {
-      sim::DatasetConfig c;
-      c.houses = 2;
-      c.episodes_per_house = 1;
-      c.seed = 11;
-      sim::makeDataset(d, c);
-    }
-    return d;
-  }();
+  static const fs::path dir = test::makeSmallDataset("eval_dataset", 2, 11);
   return dir;
 }
 
-EvalConfig smallConfig() {
-  EvalConfig c = loadEvalConfig("", {});
-  c.controllers = {"robohop", "tango"};
-  c.goal_sources = {"gt-metric", "gt-topological"};
-  c.difficulties = {"easy"};
-  c.max_steps = 60;  // short runs: these tests check bookkeeping, not navigation skill
-  c.pictures = false;
-  return c;
-}
+EvalConfig smallConfig() { return test::shortRunConfig({"gt-metric", "gt-topological"}, 60); }
 
-// Results without the wall time, sorted by key: what must not depend on threads or resumes.
-std::vector<std::string> comparable(const fs::path& out) {
-  std::vector<std::string> lines;
-  for (auto r : readResults(out / "results.jsonl")) {
-    r.wall_time_s = 0;
-    lines.push_back(toJson(r).dump());
-  }
-  std::sort(lines.begin(), lines.end());
-  return lines;
-}
+std::vector<std::string> comparable(const fs::path& out) { return test::comparableResults(out / "results.jsonl"); }
 
 TEST(Evaluation, SameResultsWithOneAndTwoThreads) {
   const auto dir = test::tempDir("threads");
@@ -190,6 +167,71 @@ TEST(Evaluation, MalformedDatasetsAndConfigsAreErrors) {
   EXPECT_THROW(loadEvalConfig("", {"no_such_key=1"}), Error);
   test::writeBytes(dir / "bad.yaml", "goal_sources: [gt-metric\n");
   EXPECT_THROW(loadEvalConfig((dir / "bad.yaml").string(), {}), Error);
+}
+
+
+TEST(Evaluation, RecordsFailuresAndChosenEpisodes) {
+  const auto dir = test::tempDir("record");
+  EvalConfig c = test::shortRunConfig({"gt-metric"}, 40);
+  c.record_failures = true;
+  evaluateDataset(dataset(), dir / "failures", c, false);
+  int failed = 0;
+  for (const auto& r : readResults(dir / "failures/results.jsonl")) {
+    const fs::path rec = dir / "failures/recordings" / r.key.episode_id /
+                         fmt::format("{}_{}_{}_{}_{}", r.key.controller, r.key.goal_source, r.key.difficulty,
+                                     r.key.goals, r.key.max_steps);
+    EXPECT_EQ(fs::exists(rec / "episode.mp4"), !r.success()) << rec;
+    if (!r.success()) {
+      EXPECT_TRUE(fs::exists(rec / "frames/0000.png")) << rec;
+    }
+    failed += r.success() ? 0 : 1;
+  }
+  EXPECT_GT(failed, 0);  // 40 steps are too few for some of these runs: the test records something
+
+  EvalConfig ids = test::shortRunConfig({"gt-metric"}, 20);
+  const auto results = readResults(dir / "failures/results.jsonl");
+  ids.record_ids = {results.front().key.episode_id};
+  evaluateDataset(dataset(), dir / "ids", ids, false);
+  std::size_t recorded = 0;
+  for (const auto& e : fs::directory_iterator(dir / "ids/recordings")) {
+    EXPECT_EQ(e.path().filename(), ids.record_ids[0]);
+    recorded += static_cast<std::size_t>(std::distance(fs::directory_iterator(e.path()), fs::directory_iterator()));
+  }
+  EXPECT_EQ(recorded, 2u);  // both controllers' runs of that episode
+  ids.record_ids = {"not-an-episode"};
+  EXPECT_THROW(evaluateDataset(dataset(), dir / "bad", ids, false), Error);
+}
+
+
+TEST(Evaluation, TrajectoriesFollowTheRun) {
+  const auto dir = test::tempDir("trajectories");
+  EvalConfig c = test::shortRunConfig({"gt-metric"}, 30);
+  c.controllers = {"tango"};
+  c.trajectories = true;
+  evaluateDataset(dataset(), dir / "ev", c, false);
+  const auto results = readResults(dir / "ev/results.jsonl");
+  ASSERT_FALSE(results.empty());
+  for (const auto& r : results) {
+    const fs::path csv = dir / "ev/trajectories" / r.key.episode_id / "tango_gt-metric_easy_teach_30.csv";
+    const std::string text = test::readBytes(csv);
+    ASSERT_EQ(text.rfind(kTrajectoryCsvHeader, 0), 0u) << csv;
+    // Header, one row per step, the final pose.
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), r.steps + 2) << csv;
+    int collided = 0;
+    std::istringstream in(text);
+    std::string line;
+    std::getline(in, line);
+    for (int i = 0; i < r.steps && std::getline(in, line); ++i) {
+      std::vector<std::string> cells;
+      std::stringstream ss(line);
+      for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+      ASSERT_GE(cells.size(), 9u) << line;
+      EXPECT_EQ(cells[0], std::to_string(i));
+      collided += cells[7] == "1" ? 1 : 0;
+      EXPECT_TRUE(cells[8] == "tango" || cells[8] == "robohop") << line;
+    }
+    EXPECT_EQ(collided, r.collisions) << csv;  // the CSV's collided column is the count's source
+  }
 }
 
 }  // namespace
