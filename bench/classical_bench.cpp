@@ -1,18 +1,24 @@
 // Per-frame latency of the classical perception back-ends at 320×240 on one core:
-// segmentation, feature extraction (SIFT, ORB), matching a pair (mutual ratio test,
-// F-RANSAC, segment votes) and geometric traversability. Inputs are the synthetic
+// segmentation (and its graph step against OpenCV's), feature extraction (SIFT, ORB),
+// matching a pair (mutual ratio test, F-RANSAC, segment votes), the VLAD place
+// descriptor and geometric traversability. Inputs are the synthetic
 // scenes of the tests (textured rectangles, a nearby second view, an analytic floor).
 // Run: ./build/bench/bench_classical --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
 #include <opencv2/features2d.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ximgproc/segmentation.hpp>
 
 #include "../tests/perception/classical_fixtures.hpp"
 #include "perception/classical/descriptor_knn.hpp"
 #include "perception/classical/feature_matcher.hpp"
 #include "perception/classical/geometric_traversability.hpp"
+#include "perception/classical/felzenszwalb.hpp"
 #include "perception/classical/graph_segmenter.hpp"
+#include "perception/classical/vlad.hpp"
+#include "perception/perception_config.hpp"
 
 namespace tango::perception {
 namespace {
@@ -34,6 +40,28 @@ void BM_GraphSegment(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(seg->segment(obs));
 }
 BENCHMARK(BM_GraphSegment)->Unit(benchmark::kMillisecond);
+
+// The graph segmentation step alone on the blurred Lab image: tango's (radix-sorted edges)
+// against the OpenCV ximgproc implementation the segmenter used before (Arg 1, baseline).
+void BM_Felzenszwalb(benchmark::State& state) {
+  const GraphSegmenterConfig config;
+  cv::Mat f, lab, blurred;
+  pair().a.rgb.convertTo(f, CV_32FC3, 1.0 / 255.0);
+  cv::cvtColor(f, lab, cv::COLOR_RGB2Lab);
+  cv::GaussianBlur(lab, blurred, cv::Size(0, 0), config.sigma);
+  const auto opencv = cv::ximgproc::segmentation::createGraphSegmentation(config.sigma, static_cast<float>(config.k),
+                                                                          config.graph_min_size_px);
+  cv::Mat labels;
+  for (auto _ : state) {
+    if (state.range(0))
+      opencv->processImage(lab, labels);  // blurs inside
+    else
+      labels = felzenszwalbLabels(blurred, config.k, config.graph_min_size_px);
+    benchmark::DoNotOptimize(labels.data);
+  }
+  state.SetLabel(state.range(0) ? "OpenCV ximgproc (baseline, incl. its blur)" : "tango");
+}
+BENCHMARK(BM_Felzenszwalb)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
 FeatureMatcherConfig featureConfig(int64_t orb) {
   FeatureMatcherConfig c;
@@ -86,6 +114,19 @@ void BM_TwoNearestBothWays(benchmark::State& state) {
   state.SetLabel(fmt::format("{} {}", orb ? "orb" : "sift", opencv ? "BFMatcher x2 (baseline)" : "tango one pass"));
 }
 BENCHMARK(BM_TwoNearestBothWays)->Args({0, 1})->Args({0, 0})->Args({1, 1})->Args({1, 0})->Unit(benchmark::kMillisecond);
+
+// VLAD place descriptor of one frame (32 words) and ranking it against a 150-image map.
+void BM_VladDescribe(benchmark::State& state) {
+  PerceptionConfig pc = perceptionPreset("classical");
+  pc.classical.matcher = featureConfig(state.range(0));
+  const auto matcher = makeFeatureMatcher(pc.classical.matcher);
+  const auto fa = matcher->extract(Observation{pair().a.rgb, {}, {}}, pair().sa);
+  const auto fb = matcher->extract(Observation{pair().b.rgb, {}, {}}, pair().sb);
+  const auto describer = makePlaceDescriber(pc, {}, trainPlaceVocabulary(pc, {fa, fb}));
+  for (auto _ : state) benchmark::DoNotOptimize(describer->describe({}, *fa));
+  state.SetLabel(state.range(0) ? "orb" : "sift");
+}
+BENCHMARK(BM_VladDescribe)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_GeometricTraversability(benchmark::State& state) {
   const CameraConfig camera;

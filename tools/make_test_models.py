@@ -18,6 +18,10 @@ Their weights are chosen so the tests know the answer:
                         cannot run it until tools/prepare_onnx_opencv46.py pre-broadcasts them
   lightglue.onnx        kpts0 [1,N,2], kpts1 [1,M,2], desc0 [1,N,256], desc1 [1,M,256]
                         -> scores [1,N,M] = 10 * (desc0 . desc1^T - 1)
+  global_descriptor.onnx image [1,3,240,320] -> descriptor [1,16] = global average of
+                        relu(GLOBAL_WEIGHTS . normalised RGB) per channel
+  global_descriptor_names.onnx  same net, output named embedding (wrong name)
+  global_descriptor_shape.onnx  same net without the pooling: descriptor [1,16,240,320] (wrong shape)
 
 Usage: make_test_models.py OUT_DIR
 """
@@ -176,6 +180,25 @@ def lightglue(path):
     _save(graph, path)
 
 
+# Global descriptor fixture: 16 channels of 1x1 weights over the normalised R, G, B planes;
+# channels 0-2 pass R, G, B, channels 3-5 their negatives, the rest fixed random mixtures.
+GLOBAL_WEIGHTS = np.concatenate([np.eye(3), -np.eye(3), np.random.default_rng(11).standard_normal((10, 3))])
+
+
+def global_descriptor(path, out_name="descriptor", pooled=True, h=240, w=320):
+    inits = [_const("w", GLOBAL_WEIGHTS.reshape(16, 3, 1, 1))]
+    nodes = [helper.make_node("Conv", ["image", "w"], ["c"], kernel_shape=[1, 1]),
+             helper.make_node("Relu", ["c"], ["r" if pooled else out_name])]
+    if pooled:
+        nodes += [helper.make_node("GlobalAveragePool", ["r"], ["p"]),
+                  helper.make_node("Flatten", ["p"], [out_name], axis=1)]
+    shape = [1, 16] if pooled else [1, 16, h, w]
+    graph = helper.make_graph(nodes, "fake_global_descriptor",
+                              [helper.make_tensor_value_info("image", TensorProto.FLOAT, [1, 3, h, w])],
+                              [helper.make_tensor_value_info(out_name, TensorProto.FLOAT, shape)], inits)
+    _save(graph, path)
+
+
 def broadcast(path):
     inits = [_const("w", np.arange(8)), _const("b", np.ones(8))]
     nodes = [helper.make_node("Relu", ["x"], ["r"]), helper.make_node("Mul", ["r", "w"], ["m"]),
@@ -198,6 +221,9 @@ def main():
     superpoint(os.path.join(out, "superpoint.onnx"))
     lightglue(os.path.join(out, "lightglue.onnx"))
     broadcast(os.path.join(out, "broadcast.onnx"))
+    global_descriptor(os.path.join(out, "global_descriptor.onnx"))
+    global_descriptor(os.path.join(out, "global_descriptor_names.onnx"), out_name="embedding")
+    global_descriptor(os.path.join(out, "global_descriptor_shape.onnx"), pooled=False)
 
 
 if __name__ == "__main__":

@@ -26,7 +26,7 @@ struct EvalOptions {
   std::vector<std::string> controllers, goal_sources, difficulties, goals, overrides;
   std::optional<int> max_steps, threads, record;
   std::optional<double> success_distance;
-  std::optional<std::string> perception;
+  std::optional<std::string> perception, start_image;
   bool no_pictures = false, quiet = false;
 };
 
@@ -34,6 +34,7 @@ void runEval(const EvalOptions& o) {
   require(o.dataset.empty() != !o.generate.has_value(), "give exactly one of --dataset DIR or --generate N");
   std::vector<std::string> overrides;
   if (o.perception) overrides.push_back("perception_preset=" + *o.perception);
+  if (o.start_image) overrides.push_back("start_image=" + *o.start_image);
   overrides.insert(overrides.end(), o.overrides.begin(), o.overrides.end());
   eval::EvalConfig config = eval::loadEvalConfig(o.config_file, overrides);
   if (!o.controllers.empty()) config.controllers = o.controllers;
@@ -83,6 +84,8 @@ const CommandRegistrar kRegistrar("eval", [](CLI::App& app) {
   eval->add_option("--max-steps", o->max_steps, "step budget (default 500)");
   eval->add_option("--success-distance", o->success_distance, "success radius, metres (default 1.0)");
   eval->add_option("--perception", o->perception, "no-gt perception: gt | classical | dnn (default classical)");
+  eval->add_option("--start-image", o->start_image, "no-gt: known (default) | unknown start teach image")
+      ->check(CLI::IsMember({"known", "unknown"}));
   eval->add_option("--threads", o->threads, "worker threads (0 = all cores)");
   eval->add_option("--record", o->record, "record step panels + MP4 for the first N episodes");
   eval->add_option("--config", o->config_file, "YAML config (e.g. configs/tango.yaml)");

@@ -16,14 +16,14 @@ namespace tango::app {
 namespace {
 
 struct CheckArgs {
-  std::string dataset, config_file, perception = "classical";
+  std::string dataset, config_file, perception = "classical", start_image = "known";
   std::vector<std::string> overrides;
   eval::PerceptionCheckOptions options;
   bool json = false, quiet = false;
 };
 
 void runCheck(const CheckArgs& a) {
-  std::vector<std::string> overrides{"perception_preset=" + a.perception};
+  std::vector<std::string> overrides{"perception_preset=" + a.perception, "start_image=" + a.start_image};
   overrides.insert(overrides.end(), a.overrides.begin(), a.overrides.end());
   const eval::EvalConfig config = eval::loadEvalConfig(a.config_file, overrides);
   a.options.validate();
@@ -58,6 +58,8 @@ const CommandRegistrar kRegistrar("perception", [](CLI::App& app) {
   c->add_option("--tolerance", a->options.localization_tolerance,
                 "localisation counts as correct within this many teach images (default 2)")
       ->check(CLI::NonNegativeNumber);
+  c->add_option("--start-image", a->start_image, "localiser start: known (image 0, default) | unknown")
+      ->check(CLI::IsMember({"known", "unknown"}));
   c->add_option("--config", a->config_file, "YAML config (e.g. configs/tango.yaml)");
   c->add_option("--set", a->overrides, "override a setting: key=value (e.g. perception.classical.matcher.ratio=0.7)");
   c->add_flag("--json", a->json, "print JSON instead of the table");

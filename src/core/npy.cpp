@@ -42,9 +42,9 @@ const char* descrOf(int depth) {
 
 }  // namespace
 
-cv::Mat readNpy(const std::filesystem::path& path) {
-  const std::string p = path.string();
-  const std::string bytes = readTextFile(p);
+cv::Mat readNpy(const std::filesystem::path& path) { return decodeNpy(readTextFile(path.string()), path.string()); }
+
+cv::Mat decodeNpy(const std::string& bytes, const std::string& p) {
   require(bytes.size() >= 10 && std::memcmp(bytes.data(), "\x93NUMPY", 6) == 0, "'{}': not an npy file (bad magic)",
           p);
   const int major = static_cast<unsigned char>(bytes[6]);
@@ -93,6 +93,11 @@ cv::Mat readNpy(const std::filesystem::path& path) {
 
 void writeNpy(const std::filesystem::path& path, const cv::Mat& array) {
   require(!array.empty(), "cannot write empty array to '{}'", path.string());
+  writeFileAtomic(path, encodeNpy(array));
+}
+
+std::string encodeNpy(const cv::Mat& array) {
+  require(!array.empty(), "npy: cannot encode an empty array");
   const cv::Mat a = array.isContinuous() ? array : array.clone();
   std::string shape = a.channels() == 1 ? fmt::format("({}, {})", a.rows, a.cols)
                                         : fmt::format("({}, {}, {})", a.rows, a.cols, a.channels());
@@ -109,7 +114,7 @@ void writeNpy(const std::filesystem::path& path, const cv::Mat& array) {
   bytes.push_back(static_cast<char>((header.size() >> 8) & 0xff));
   bytes += header;
   bytes.append(reinterpret_cast<const char*>(a.data), a.total() * a.elemSize());
-  writeFileAtomic(path, bytes);
+  return bytes;
 }
 
 }  // namespace tango

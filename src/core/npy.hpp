@@ -5,6 +5,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include <filesystem>
+#include <string>
 
 namespace tango {
 
@@ -14,5 +15,10 @@ cv::Mat readNpy(const std::filesystem::path& path);
 
 // Writes a continuous or non-continuous Mat of a supported depth atomically.
 void writeNpy(const std::filesystem::path& path, const cv::Mat& array);
+
+// The same in memory: the bytes of an .npy file, and the array in such bytes (`what`
+// names the source in messages, as the path does for readNpy).
+std::string encodeNpy(const cv::Mat& array);
+cv::Mat decodeNpy(const std::string& bytes, const std::string& what);
 
 }  // namespace tango

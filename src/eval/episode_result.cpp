@@ -20,6 +20,7 @@ nlohmann::json toJson(const EpisodeResult& r) {
           {"goals", r.key.goals},
           {"max_steps", r.key.max_steps},
           {"perception", r.perception},
+          {"start_image", r.start_image},
           {"outcome", outcomeName(r.outcome)},
           {"success", r.success()},
           {"error", r.error},
@@ -55,6 +56,8 @@ EpisodeResult episodeResultFromJson(const nlohmann::json& j) {
   r.key.goals = field<std::string>(j, "goals");
   r.key.max_steps = field<int>(j, "max_steps");
   r.perception = field<std::string>(j, "perception");
+  // Results written before the field existed all had a known start.
+  r.start_image = j.contains("start_image") ? field<std::string>(j, "start_image") : "known";
   r.outcome = outcomeFromName(field<std::string>(j, "outcome"));
   r.error = field<std::string>(j, "error");
   r.steps = field<int>(j, "steps");

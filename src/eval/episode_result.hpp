@@ -24,6 +24,7 @@ struct RunKey {
 struct EpisodeResult {
   RunKey key;
   std::string perception;      // gt | classical | dnn (no-gt only)
+  std::string start_image = "known";  // known | unknown: whether the localiser was given the start (no-gt)
   Outcome outcome = Outcome::kError;
   std::string error;           // message when outcome == kError
   int steps = 0;               // actions taken

@@ -86,6 +86,7 @@ std::vector<control::SegmentCost> toControlSegments(const std::vector<topomap::S
 struct EpisodeRunner::Maps {
   std::optional<topomap::TopoMap> gt_map;
   std::optional<topomap::TopoMap> predicted_map;
+  topomap::MapLocalizationData localization;  // the predicted map's features and place index
   std::unique_ptr<perception::Segmenter> segmenter;
   std::unique_ptr<perception::SegmentMatcher> matcher;
   std::unique_ptr<perception::DepthSource> depth;
@@ -125,6 +126,7 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
   EpisodeResult result;
   result.key = key;
   result.perception = no_gt ? config_.perception_preset : "gt";
+  result.start_image = config_.start_image;
 
   // Goal source for this run.
   const perception::PerceptionContext teach_ctx{episode_.teach_camera, &world_.scene};
@@ -153,6 +155,7 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
       meta.perception = config_.perception;
       meta.source = episode_.id;
       maps_->predicted_map = topomap::buildMap(teach_, *maps_->segmenter, *maps_->matcher, config_.map, meta);
+      maps_->localization = topomap::prepareLocalization(*maps_->predicted_map, *maps_->matcher);
       // Query-time back-ends see the robot camera.
       maps_->segmenter = perception::makeSegmenter(config_.perception, robot_ctx);
       maps_->depth = perception::makeDepthSource(config_.perception, robot_ctx);
@@ -162,8 +165,10 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
     const auto goal_node = topomap::selectGoalNode(*maps_->predicted_map, goal.image, goal_mask);
     require(goal_node.has_value(), "could not find the goal node: no segment of teach image {} overlaps instance {}",
             goal.image, goal.instance_id);
-    topological.emplace(*maps_->predicted_map, *maps_->matcher, goal_node->node, config_.topological,
-                        goal.start_index);
+    const std::optional<int> start_image =
+        config_.start_image == "known" ? std::optional<int>(goal.start_index) : std::nullopt;
+    topological.emplace(*maps_->predicted_map, *maps_->matcher, goal_node->node, config_.topological, start_image,
+                        &maps_->localization);
   } else {
     require(key.goal_source == "gt-metric", "goal source '{}': expected gt-metric, gt-topological or no-gt",
             key.goal_source);

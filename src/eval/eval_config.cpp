@@ -24,6 +24,7 @@ void EvalConfig::validate() const {
   require(success_distance_m > 0 && success_distance_m < 100, "eval.success_distance_m = {}: expected in (0, 100)",
           success_distance_m);
   require(threads >= 0 && threads <= 256, "eval.threads = {}: expected in [0, 256]", threads);
+  requireOneOf("eval.start_image", start_image, {"known", "unknown"});
   require(record_episodes >= 0, "eval.record_episodes = {}: expected >= 0", record_episodes);
   perception::perceptionPreset(perception_preset);  // throws on unknown names
   perception.validate();

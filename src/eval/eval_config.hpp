@@ -23,6 +23,8 @@ struct EvalConfig {
   int threads = 0;                  // 0 = all cores
   bool pictures = true;             // per-run top-down PNG with the trajectory
   int record_episodes = 0;          // record per-step panels + MP4 for this many episodes
+  std::string start_image = "known";  // no-gt: known = the start pose's nearest teach image seeds the localiser
+                                      // (the reference's setup); unknown = not given (as on a real robot)
   std::string perception_preset = "classical";  // no-gt back-ends: gt | classical | dnn
   perception::PerceptionConfig perception = perception::perceptionPreset("classical");  // after the preset
   control::TangoControllerConfig tango;
@@ -44,6 +46,7 @@ struct EvalConfig {
     v("threads", threads, "worker threads (0 = all cores)");
     v("pictures", pictures, "write a top-down picture per run");
     v("record_episodes", record_episodes, "record step panels and an MP4 for this many episodes");
+    v("start_image", start_image, "no-gt start: known (teach image given to the localiser) or unknown");
     v("perception_preset", perception_preset, "no-gt perception preset: gt, classical or dnn");
     v("perception", perception, "no-gt perception back-ends (edits the preset)");
     v("tango", tango, "TANGO controller (spec §11)");

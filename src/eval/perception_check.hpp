@@ -9,7 +9,8 @@
 //                 views rendered at the teach poses (episode.robot_camera);
 //   localisation  the no-gt flow (map built with the back-ends, TopologicalGoalSource)
 //                 driven along robot views interpolated between the teach poses: estimate
-//                 within ±tolerance images of the nearest teach pose, and lost steps;
+//                 within ±tolerance images of the nearest teach pose, and lost steps; the
+//                 localiser is given the start (image 0) unless config.start_image = unknown;
 //   latency       per component, milliseconds per call, at the episode's image sizes.
 // Latencies are wall-clock times of single calls on the calling thread; run with one
 // OpenCV thread (cv::setNumThreads(1)) for one-core numbers.

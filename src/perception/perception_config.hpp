@@ -4,6 +4,7 @@
 //   matcher:        gt | classical | dnn
 //   depth:          sensor | dnn
 //   traversability: gt | geometric | dnn
+//   place:          none | vlad | dnn   (place recognition, perception/place_describer.hpp)
 #include <string>
 
 #include "core/camera.hpp"
@@ -22,6 +23,7 @@ struct PerceptionConfig {
   std::string matcher = "gt";
   std::string depth = "sensor";
   std::string traversability = "gt";
+  std::string place = "none";  // the presets classical and dnn use vlad (over their matcher's descriptors)
   GtConfig gt;
   ClassicalConfig classical;
   DnnConfig dnn;
@@ -33,6 +35,7 @@ struct PerceptionConfig {
     v("matcher", matcher, "gt | classical | dnn");
     v("depth", depth, "sensor | dnn");
     v("traversability", traversability, "gt | geometric | dnn");
+    v("place", place, "none | vlad | dnn: place recognition over the whole map");
     v("gt", gt, "simulator ground-truth back-ends");
     v("classical", classical, "weight-free back-ends (graph segmentation, SIFT/ORB, ground plane)");
     v("dnn", dnn, "ONNX foundation-model back-ends (docs/models.md)");

@@ -3,10 +3,12 @@
 #include "perception/classical/feature_matcher.hpp"
 #include "perception/classical/geometric_traversability.hpp"
 #include "perception/classical/graph_segmenter.hpp"
+#include "perception/classical/vlad.hpp"
 #include "perception/depth_source.hpp"
 #include "perception/dnn/dnn_backends.hpp"
 #include "perception/gt/gt_backends.hpp"
 #include "perception/perception_config.hpp"
+#include "perception/place_describer.hpp"
 #include "perception/segment_matcher.hpp"
 #include "perception/segmenter.hpp"
 #include "perception/traversability.hpp"
@@ -18,6 +20,7 @@ void PerceptionConfig::validate() const {
   requireOneOf("perception.matcher", matcher, {"gt", "classical", "dnn"});
   requireOneOf("perception.depth", depth, {"sensor", "dnn"});
   requireOneOf("perception.traversability", traversability, {"gt", "geometric", "dnn"});
+  requireOneOf("perception.place", place, {"none", "vlad", "dnn"});
   gt.validate();
   classical.validate();
   dnn.validate();
@@ -31,6 +34,7 @@ PerceptionConfig perceptionPreset(const std::string& name) {
     c.matcher = "classical";
     c.depth = "sensor";
     c.traversability = "geometric";
+    c.place = "vlad";
     return c;
   }
   if (name == "dnn") {
@@ -38,6 +42,7 @@ PerceptionConfig perceptionPreset(const std::string& name) {
     c.matcher = "dnn";
     c.depth = "dnn";
     c.traversability = "dnn";
+    c.place = "vlad";  // over SuperPoint descriptors: no extra model needed
     return c;
   }
   fail("perception preset '{}': expected gt, classical or dnn", name);
@@ -77,6 +82,39 @@ std::unique_ptr<Traversability> makeTraversability(const PerceptionConfig& confi
     return makeGeometricTraversability(config.classical.traversability, context.camera);
   if (config.traversability == "dnn") return makeClipTraversability(config.dnn.clip);
   fail("perception.traversability = '{}': back-end not built into this tango", config.traversability);
+}
+
+bool placeRecognitionAvailable(const PerceptionConfig& config,
+                               const std::vector<std::shared_ptr<const FrameFeatures>>& features) {
+  if (config.place != "vlad") return config.place == "dnn";
+  long rows = 0;
+  for (const auto& f : features) {
+    if (f == nullptr || f->localDescriptors() == nullptr) return false;
+    rows += f->localDescriptors()->rows;
+  }
+  return rows >= config.classical.vlad.words;
+}
+
+cv::Mat trainPlaceVocabulary(const PerceptionConfig& config,
+                             const std::vector<std::shared_ptr<const FrameFeatures>>& features) {
+  config.validate();
+  if (config.place != "vlad") return {};
+  std::vector<cv::Mat> inputs;
+  inputs.reserve(features.size());
+  for (const auto& f : features) {
+    require(f != nullptr && f->localDescriptors() != nullptr,
+            "perception.place = vlad: the map's matcher features have no local descriptors");
+    inputs.push_back(vladInput(*f->localDescriptors()));
+  }
+  return trainVladVocabulary(inputs, config.classical.vlad);
+}
+
+std::unique_ptr<PlaceDescriber> makePlaceDescriber(const PerceptionConfig& config, const PerceptionContext&,
+                                                   const cv::Mat& vocabulary) {
+  config.validate();
+  if (config.place == "vlad") return makeVladDescriber(vocabulary);
+  if (config.place == "dnn") return makeOnnxGlobalDescriber(config.dnn.global_descriptor);
+  fail("perception.place = '{}': no place recognition back-end to make", config.place);
 }
 
 }  // namespace tango::perception

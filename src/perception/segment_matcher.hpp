@@ -17,6 +17,10 @@ struct PerceptionContext;
 class FrameFeatures {
  public:
   virtual ~FrameFeatures() = default;
+  // The frame's local descriptors, one row per keypoint (CV_32F, or CV_8U for binary
+  // ones), for place recognition (perception/place_describer.hpp); nullptr when the
+  // back-end has none (gt). May have zero rows.
+  virtual const cv::Mat* localDescriptors() const { return nullptr; }
 };
 
 struct SegmentMatch {

@@ -1,6 +1,7 @@
 #include "topomap/localizer.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.hpp"
 
@@ -13,7 +14,27 @@ void LocalizerConfig::validate() const {
           loc_radius);
   require(subsample_ref >= 1, "localizer.subsample_ref = {}: expected >= 1", subsample_ref);
   require(min_num_matches >= 0, "localizer.min_num_matches = {}: expected >= 0", min_num_matches);
+  require(place_candidates >= 0 && place_candidates <= 1000, "localizer.place_candidates = {}: expected in [0, 1000]",
+          place_candidates);
+  require(place_min_matches >= 1, "localizer.place_min_matches = {}: expected >= 1", place_min_matches);
+  requireOneOf("localizer.filter", filter, {"bayes", "vote"});
   require(history_size >= 1, "localizer.history_size = {}: expected >= 1", history_size);
+  require(motion_backward_images >= 0 && motion_backward_images <= 100,
+          "localizer.motion_backward_images = {}: expected in [0, 100]", motion_backward_images);
+  require(motion_forward_images >= 0 && motion_forward_images <= 100,
+          "localizer.motion_forward_images = {}: expected in [0, 100]", motion_forward_images);
+  require(std::isfinite(motion_stay) && motion_stay >= 0 && motion_stay <= 1,
+          "localizer.motion_stay = {}: expected in [0, 1]", motion_stay);
+  require(std::isfinite(motion_backward) && motion_backward >= 0 && motion_stay + motion_backward <= 1,
+          "localizer.motion_backward = {}: expected in [0, 1 - motion_stay]", motion_backward);
+  require(motion_backward == 0 || motion_backward_images > 0,
+          "localizer.motion_backward = {}: expected 0 when motion_backward_images = 0", motion_backward);
+  require(motion_stay + motion_backward == 1 || motion_forward_images > 0,
+          "localizer.motion_forward_images = 0: expected motion_stay + motion_backward = 1");
+  require(std::isfinite(match_weight) && match_weight > 0 && match_weight <= 50,
+          "localizer.match_weight = {}: expected in (0, 50]", match_weight);
+  require(std::isfinite(uniform_mixing) && uniform_mixing >= 0 && uniform_mixing < 1,
+          "localizer.uniform_mixing = {}: expected in [0, 1)", uniform_mixing);
 }
 
 std::vector<std::shared_ptr<const perception::FrameFeatures>> extractMapFeatures(
@@ -28,90 +49,173 @@ std::vector<std::shared_ptr<const perception::FrameFeatures>> extractMapFeatures
   return out;
 }
 
+MapLocalizationData prepareLocalization(const TopoMap& map, const perception::SegmentMatcher& matcher) {
+  MapLocalizationData data;
+  data.features = extractMapFeatures(map, matcher);
+  data.places = makePlaceIndex(map, data.features);
+  return data;
+}
+
+// One step's query and what it matched so far.
+struct Localizer::Search {
+  const Observation& obs;
+  const perception::FrameFeatures& query;
+  const perception::Segments& segments;
+  std::vector<NodeMatch> matches;
+  std::vector<int> match_image;  // image of each match
+};
+
 Localizer::Localizer(const TopoMap& map, const perception::SegmentMatcher& matcher,
                      std::vector<std::shared_ptr<const perception::FrameFeatures>> map_features, int goal_image,
-                     const LocalizerConfig& config, std::optional<int> start_image)
-    : map_(&map), matcher_(&matcher), features_(std::move(map_features)), goal_image_(goal_image), config_(config) {
+                     const LocalizerConfig& config, std::optional<int> start_image,
+                     std::shared_ptr<const PlaceIndex> places)
+    : map_(&map), matcher_(&matcher), features_(std::move(map_features)), goal_image_(goal_image), config_(config),
+      places_(std::move(places)) {
   config_.validate();
   const int n = map.imageCount();
   require(static_cast<int>(features_.size()) == n, "localizer: {} map features for {} images", features_.size(), n);
   for (const auto& f : features_) require(f != nullptr, "localizer: missing map image features");
   require(goal_image >= 0 && goal_image < n, "localizer: goal image {} outside 0..{}", goal_image, n - 1);
+  require(!places_ || places_->imageCount() == n, "localizer: place index of {} images for a map of {}",
+          places_ ? places_->imageCount() : 0, n);
+  filter_ = makeIndexFilter(config_, goal_image + 1);
   if (start_image) {
     require(*start_image >= 0 && *start_image < n, "localizer: start image {} outside 0..{}", *start_image, n - 1);
-    estimate_ = std::min(*start_image, goal_image);
-  } else {
-    search_all_ = true;
+    filter_->reset(std::min(*start_image, goal_image));
+    started_ = true;
   }
-  votes_.assign(static_cast<std::size_t>(n), 0);
+  counts_.assign(static_cast<std::size_t>(goal_image + 1), 0);
   searched_.assign(static_cast<std::size_t>(n), 0);
 }
 
 LocalizeResult Localizer::localize(const Observation& query, const perception::Segments& segments) {
-  return localize(*matcher_->extract(query, segments), segments);
+  return localize(query, *matcher_->extract(query, segments), segments);
 }
 
-void Localizer::matchWindow(const perception::FrameFeatures& query, const perception::Segments& segments, int begin,
-                            int end, std::vector<NodeMatch>& out) {
+LocalizeResult Localizer::localize(const perception::FrameFeatures& query, const perception::Segments& segments) {
+  return localize(Observation{}, query, segments);
+}
+
+void Localizer::matchWindow(Search& s, int begin, int end) {
   for (int i = begin; i < end; i += config_.subsample_ref) {
     if (searched_[i]) continue;
     searched_[i] = 1;
     const int first = map_->graph.firstNode(i);
     // match_area = False for localisation (spec §6.2, goal_gen.match_area).
-    for (const auto& m : matcher_->match(query, segments, *features_[i], map_->segments[i], false))
-      if (m.target >= 0 && m.target < map_->graph.nodeCountOf(i)) out.push_back({m.source, first + m.target});
+    for (const auto& m : matcher_->match(s.query, s.segments, *features_[i], map_->segments[i], false)) {
+      if (m.target < 0 || m.target >= map_->graph.nodeCountOf(i)) continue;
+      s.matches.push_back({m.source, first + m.target});
+      s.match_image.push_back(i);
+      ++counts_[i];
+    }
   }
 }
 
-LocalizeResult Localizer::localize(const perception::FrameFeatures& query, const perception::Segments& segments) {
-  LocalizeResult result;
-  result.image = estimate_;
-  if (segments.empty()) {  // spec §8.2 step 7: the reference leaves None and crashes later
-    result.status = LocalizeStatus::kNoSegments;
-    return result;
+bool Localizer::placeSearch(Search& s, LocalizeResult& result) {
+  if (!places_ || config_.place_candidates == 0) return false;
+  result.place_search = true;
+  const std::vector<float> descriptor = places_->describe(s.obs, s.query);
+  if (std::all_of(descriptor.begin(), descriptor.end(), [](float x) { return x == 0.f; })) return false;
+  const auto candidates = places_->rank(descriptor, config_.place_candidates, goal_image_ + 1);
+  for (const auto& c : candidates) matchWindow(s, c.image, c.image + 1);
+  // The verified candidate with the most matches (the more similar one on ties).
+  int best = -1;
+  for (const auto& c : candidates)
+    if (counts_[c.image] >= config_.place_min_matches && (best < 0 || counts_[c.image] > counts_[best]))
+      best = c.image;
+  // Matches far from the best candidate (or of unverified ones) are most likely wrong.
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < s.matches.size(); ++k) {
+    const int image = s.match_image[k];
+    if (best < 0 || std::abs(image - best) > config_.loc_radius) {
+      --counts_[image];
+      continue;
+    }
+    s.matches[kept] = s.matches[k];
+    s.match_image[kept++] = image;
   }
-  std::fill(searched_.begin(), searched_.end(), 0);
+  s.matches.resize(kept);
+  s.match_image.resize(kept);
+  if (best < 0 || static_cast<int>(kept) <= config_.min_num_matches) return false;
+  filter_->reset(best);
+  return true;
+}
+
+void Localizer::windowSearch(Search& s, LocalizeResult& result) {
   const int ub_cap = goal_image_ + 1;
+  const int estimate = filter_->estimate();
   auto window = [&](int diameter, int& lb, int& ub) {
-    lb = std::max(0, estimate_ - diameter / 2);
+    lb = std::max(0, estimate - diameter / 2);
     ub = std::min(lb + diameter, ub_cap);
   };
-  int lb = 0, ub = ub_cap;
-  if (!search_all_) window(2 * config_.loc_radius, lb, ub);
-  matchWindow(query, segments, lb, ub, result.matches);
+  int lb = 0, ub = 0;
+  window(2 * config_.loc_radius, lb, ub);
+  matchWindow(s, lb, ub);
   result.status = LocalizeStatus::kLocalized;
+  result.window_begin = lb;
+  result.window_end = ub;
+  const auto lost = [&] { return static_cast<int>(s.matches.size()) <= config_.min_num_matches; };
+  if (!lost()) return;
+  // Lost in the window: place recognition over the whole map first.
+  if (placeSearch(s, result)) {
+    result.status = LocalizeStatus::kRelocalized;
+    result.window_begin = 0;
+    result.window_end = ub_cap;
+    return;
+  }
   // Relocalisation (spec §8.2 step 6, with the reference's crash fixed, §18.13): widen
   // until matched, the window stops growing, or the radius limit is reached.
   int diameter = 2 * config_.loc_radius;
-  while (static_cast<int>(result.matches.size()) <= config_.min_num_matches && !search_all_ &&
-         diameter < 2 * config_.reloc_rad_max && config_.reloc_rad_add > 0) {
+  while (lost() && diameter < 2 * config_.reloc_rad_max && config_.reloc_rad_add > 0) {
     diameter = std::min(diameter + 2 * config_.reloc_rad_add, 2 * config_.reloc_rad_max);
     int nlb, nub;
     window(diameter, nlb, nub);
     if (nlb == lb && nub == ub) break;
     lb = nlb, ub = nub;
-    matchWindow(query, segments, lb, ub, result.matches);
+    matchWindow(s, lb, ub);
     result.status = LocalizeStatus::kRelocalized;
   }
   result.window_begin = lb;
   result.window_end = ub;
-  if (static_cast<int>(result.matches.size()) <= config_.min_num_matches) {
-    result.status = LocalizeStatus::kLost;
-    result.matches.clear();
+  if (!lost()) filter_->relocalize(static_cast<int>(std::max_element(counts_.begin(), counts_.end()) - counts_.begin()));
+}
+
+LocalizeResult Localizer::localize(const Observation& obs, const perception::FrameFeatures& query,
+                                   const perception::Segments& segments) {
+  LocalizeResult result;
+  result.image = filter_->estimate();
+  if (segments.empty()) {  // spec §8.2 step 7: the reference leaves None and crashes later
+    result.status = LocalizeStatus::kNoSegments;
     return result;
   }
-  search_all_ = false;
-  std::vector<int> nodes;
-  nodes.reserve(result.matches.size());
-  for (const auto& m : result.matches) nodes.push_back(m.node);
-  history_.push_back(std::move(nodes));
-  while (static_cast<int>(history_.size()) > config_.history_size) history_.pop_front();
-  // Mode of the matched nodes' images over the history; smallest image on ties.
-  std::fill(votes_.begin(), votes_.end(), 0);
-  for (const auto& step : history_)
-    for (int node : step) ++votes_[map_->graph.node(node).image];
-  estimate_ = static_cast<int>(std::max_element(votes_.begin(), votes_.end()) - votes_.begin());
-  result.image = estimate_;
+  std::fill(searched_.begin(), searched_.end(), 0);
+  std::fill(counts_.begin(), counts_.end(), 0);
+  Search s{obs, query, segments, {}, {}};
+  const int ub_cap = goal_image_ + 1;
+  if (started_) {
+    windowSearch(s, result);
+  } else {
+    // Unknown start: place recognition; the whole map when there is none, or on the first
+    // step when it verified nothing.
+    result.status = LocalizeStatus::kLocalized;
+    result.window_begin = 0;
+    result.window_end = ub_cap;
+    if (!placeSearch(s, result) && (first_step_ || !places_)) {
+      matchWindow(s, 0, ub_cap);
+      if (static_cast<int>(s.matches.size()) > config_.min_num_matches) filter_->clear();
+    }
+    first_step_ = false;
+  }
+  if (static_cast<int>(s.matches.size()) <= config_.min_num_matches) {
+    result.status = LocalizeStatus::kLost;
+    std::fill(counts_.begin(), counts_.end(), 0);
+    if (started_) filter_->step(counts_);  // the motion prior still applies
+    result.image = filter_->estimate();
+    return result;
+  }
+  started_ = true;
+  result.image = filter_->step(counts_);
+  result.matches = std::move(s.matches);
   return result;
 }
 

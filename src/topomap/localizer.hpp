@@ -1,36 +1,23 @@
 #pragma once
-// Localisation against the map (spec §8): match the query's segments to the map images
-// in a temporal window around the previous estimate; the estimate is the most common
-// image among the matched nodes of the last `history_size` steps. Lost steps widen the
-// window (relocalisation); when still lost the previous estimate is kept and reported.
-#include <deque>
+// Localisation against the map (spec §8): match the query's segments to the map images in
+// a temporal window around the previous estimate; a temporal filter over the teach index
+// (index_filter.hpp: a discrete Bayes filter with a forward-motion prior, or the
+// reference's mode vote over `history_size` steps) turns the matches into the estimate.
+// With place recognition (place_index.hpp), an unknown start ranks the whole map and
+// verifies the best candidates by segment matching, and a lost window search runs the same
+// global search before the window widens (relocalisation). When still lost the previous
+// estimate is kept and reported.
 #include <memory>
 #include <optional>
 #include <vector>
 
 #include "perception/segment_matcher.hpp"
+#include "topomap/index_filter.hpp"
+#include "topomap/localizer_config.hpp"
+#include "topomap/place_index.hpp"
 #include "topomap/topo_map.hpp"
 
 namespace tango::topomap {
-
-struct LocalizerConfig {
-  int loc_radius = 4;       // window diameter = 2·loc_radius images (spec §8.1)
-  int reloc_rad_add = 2;    // each relocalisation grows the radius by this
-  int reloc_rad_max = 15;   // ... up to this radius
-  int subsample_ref = 1;    // stride over the window's images
-  int min_num_matches = 0;  // lost ⇔ matched pairs <= this
-  int history_size = 8;     // steps of matched nodes in the mode vote
-  void validate() const;
-  template <class V>
-  void visit(V&& v) {
-    v("loc_radius", loc_radius, "localisation window radius, images");
-    v("reloc_rad_add", reloc_rad_add, "radius added per relocalisation attempt, images");
-    v("reloc_rad_max", reloc_rad_max, "largest relocalisation radius, images");
-    v("subsample_ref", subsample_ref, "stride over the window's images");
-    v("min_num_matches", min_num_matches, "lost when matched pairs <= this");
-    v("history_size", history_size, "steps of matched nodes voting for the image");
-  }
-};
 
 // A query segment associated with a map node.
 struct NodeMatch {
@@ -39,8 +26,8 @@ struct NodeMatch {
 };
 
 enum class LocalizeStatus {
-  kLocalized,    // matched in the first window
-  kRelocalized,  // matched after widening the window
+  kLocalized,    // matched in the first window (or, first step, by the start search)
+  kRelocalized,  // matched after a place-recognition search or widening the window
   kLost,         // no match anywhere searched: previous estimate kept
   kNoSegments,   // the query had no segments: previous estimate kept
 };
@@ -49,7 +36,8 @@ struct LocalizeResult {
   LocalizeStatus status = LocalizeStatus::kLost;
   int image = 0;                   // estimated teach image
   std::vector<NodeMatch> matches;  // this step's associations (empty when lost)
-  int window_begin = 0, window_end = 0;  // last searched images [begin, end)
+  int window_begin = 0, window_end = 0;  // last searched window [begin, end)
+  bool place_search = false;       // place recognition ranked the map this step
   bool lost() const { return status == LocalizeStatus::kLost || status == LocalizeStatus::kNoSegments; }
 };
 
@@ -57,34 +45,55 @@ struct LocalizeResult {
 std::vector<std::shared_ptr<const perception::FrameFeatures>> extractMapFeatures(
     const TopoMap& map, const perception::SegmentMatcher& matcher);
 
+// Everything localisation precomputes for one map and matcher: the features of every map
+// image and the place index (nullptr without place recognition). Prepare it once per map
+// and share it between runs.
+struct MapLocalizationData {
+  std::vector<std::shared_ptr<const perception::FrameFeatures>> features;
+  std::shared_ptr<const PlaceIndex> places;
+};
+MapLocalizationData prepareLocalization(const TopoMap& map, const perception::SegmentMatcher& matcher);
+
 class Localizer {
  public:
   // Keeps references to map and matcher. `goal_image` caps the window (spec §8.1);
-  // `start_image` (the start pose's nearest teach image) seeds the first window, else
-  // the first successful step searches the whole map up to the goal.
+  // `start_image` (the start pose's nearest teach image) seeds the first window, else the
+  // first step searches the whole map: by place recognition when `places` is given
+  // (makePlaceIndex), else by matching every image up to the goal.
   Localizer(const TopoMap& map, const perception::SegmentMatcher& matcher,
             std::vector<std::shared_ptr<const perception::FrameFeatures>> map_features, int goal_image,
-            const LocalizerConfig& config = {}, std::optional<int> start_image = std::nullopt);
+            const LocalizerConfig& config = {}, std::optional<int> start_image = std::nullopt,
+            std::shared_ptr<const PlaceIndex> places = nullptr);
 
   LocalizeResult localize(const Observation& query, const perception::Segments& segments);
+  // `query` are the matcher's features of `obs`; the dnn place descriptor also needs obs.rgb.
+  LocalizeResult localize(const Observation& obs, const perception::FrameFeatures& query,
+                          const perception::Segments& segments);
+  // Without the frame: place recognition only by back-ends that work on features (vlad).
   LocalizeResult localize(const perception::FrameFeatures& query, const perception::Segments& segments);
-  int estimate() const { return estimate_; }
+  int estimate() const { return filter_->estimate(); }
+  // Probability of each image up to the goal image (bayes) or the normalised votes (vote).
+  std::vector<double> belief() const { return filter_->belief(); }
 
  private:
+  struct Search;
   // Matches the query with images [begin, end) not yet searched this step.
-  void matchWindow(const perception::FrameFeatures& query, const perception::Segments& segments, int begin, int end,
-                   std::vector<NodeMatch>& out);
+  void matchWindow(Search& s, int begin, int end);
+  // Place recognition: verifies the best candidates not yet searched; true if one verified.
+  bool placeSearch(Search& s, LocalizeResult& result);
+  void windowSearch(Search& s, LocalizeResult& result);
 
   const TopoMap* map_;
   const perception::SegmentMatcher* matcher_;
   std::vector<std::shared_ptr<const perception::FrameFeatures>> features_;
   int goal_image_;
   LocalizerConfig config_;
-  int estimate_ = 0;
-  bool search_all_ = false;
-  std::deque<std::vector<int>> history_;  // matched node ids per step
-  std::vector<int> votes_;                // per image, reused
-  std::vector<char> searched_;            // per image, reused
+  std::shared_ptr<const PlaceIndex> places_;
+  std::unique_ptr<IndexFilter> filter_;
+  bool started_ = false;                 // a step has matched since the (unknown) start
+  bool first_step_ = true;
+  std::vector<int> counts_;              // per image: query segments matched this step, reused
+  std::vector<char> searched_;           // per image, reused
 };
 
 }  // namespace tango::topomap

@@ -1,6 +1,11 @@
 #include "topomap/map_builder.hpp"
 
+#include <tbb/parallel_for.h>
+
+#include <mutex>
+
 #include "core/error.hpp"
+#include "topomap/place_index.hpp"
 #include "topomap/delaunay.hpp"
 
 namespace tango::topomap {
@@ -28,14 +33,25 @@ TopoMap buildMap(const std::vector<Observation>& teach, const perception::Segmen
   TopoMap map;
   map.meta = std::move(meta);
   map.meta.window = config.window;
+  for (std::size_t i = 0; i < n; ++i) {  // checked up front: the first bad frame is the one reported
+    validateObservation(teach[i], "map build");
+    require(teach[i].rgb.cols == map.meta.camera.width && teach[i].rgb.rows == map.meta.camera.height,
+            "map build: teach image {} is {}x{}, camera {}x{}", i, teach[i].rgb.cols, teach[i].rgb.rows,
+            map.meta.camera.width, map.meta.camera.height);
+  }
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  const auto tick = [&] {
+    if (!progress) return;
+    const std::lock_guard lock(progress_mutex);
+    progress(++done, total);
+  };
+  // Images are independent until the matching pass, and pairs within it: both run in
+  // parallel (back-ends are const and thread-safe); the results do not depend on the order.
   map.segments.resize(n);
   std::vector<std::shared_ptr<const perception::FrameFeatures>> features(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
     const Observation& obs = teach[i];
-    validateObservation(obs, "map build");
-    require(obs.rgb.cols == map.meta.camera.width && obs.rgb.rows == map.meta.camera.height,
-            "map build: teach image {} is {}x{}, camera {}x{}", i, obs.rgb.cols, obs.rgb.rows,
-            map.meta.camera.width, map.meta.camera.height);
     perception::Segments segs = segmenter.segment(obs);
     if (segs.empty()) {  // spec §7.2: one all-true mask
       segs.width = obs.rgb.cols;
@@ -45,23 +61,29 @@ TopoMap buildMap(const std::vector<Observation>& teach, const perception::Segmen
     perception::sortByAreaDescending(segs);
     features[i] = matcher.extract(obs, segs);
     map.segments[i] = std::move(segs);
-    if (config.keep_images) map.images.push_back(obs.rgb.clone());
-    if (progress) progress(i + 1, total);
-  }
+    tick();
+  });
+  if (config.keep_images)
+    for (const auto& obs : teach) map.images.push_back(obs.rgb.clone());
   std::vector<MapNode> nodes = nodesFromSegments(map.segments);
   std::vector<int> first(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) first[i + 1] = first[i] + static_cast<int>(map.segments[i].size());
-  std::vector<MapEdge> edges;
-  for (std::size_t i = 0; i < n; ++i) {
-    auto intra = intraImageEdges(map.segments[i], first[i]);
-    edges.insert(edges.end(), intra.begin(), intra.end());
+  std::vector<std::vector<MapEdge>> edges_of(n);
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
+    std::vector<MapEdge>& edges = edges_of[i];
+    edges = intraImageEdges(map.segments[i], first[i]);
     for (std::size_t j = i + 1; j <= std::min(n - 1, i + static_cast<std::size_t>(config.window)); ++j)
       for (const auto& m : matcher.match(*features[i], map.segments[i], *features[j], map.segments[j],
                                          config.match_area))
         edges.push_back({first[i] + m.source, first[j] + m.target, EdgeKind::kInter});
-    if (progress) progress(n + i + 1, total);
-  }
+    tick();
+  });
+  std::vector<MapEdge> edges;
+  for (auto& e : edges_of) edges.insert(edges.end(), e.begin(), e.end());
   map.graph = ObjectGraph(static_cast<int>(n), std::move(nodes), std::move(edges));
+  std::vector<cv::Mat> rgb;
+  for (const auto& obs : teach) rgb.push_back(obs.rgb);
+  map.places = describeMapPlaces(map, features, rgb);
   return map;
 }
 

@@ -11,6 +11,7 @@
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "core/hash.hpp"
+#include "topomap/map_places_io.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -118,8 +119,9 @@ void saveMap(const TopoMap& map, const fs::path& dir) {
                {"image_count", map.imageCount()},
                {"node_count", map.graph.nodeCount()},
                {"edge_count", map.graph.edges().size()},
-               {"has_images", !map.images.empty()},
-               {"files", std::move(files)}};
+               {"has_images", !map.images.empty()}};
+  meta["places"] = savePlaces(map.places, put);
+  meta["files"] = std::move(files);
   meta["goal_instance_id"] = map.meta.goal_instance_id ? json(*map.meta.goal_instance_id) : json(nullptr);
   meta["goal_node"] = map.meta.goal_node ? json(*map.meta.goal_node) : json(nullptr);
   writeFileAtomic(out.path() / "map.json", meta.dump(2));
@@ -217,11 +219,15 @@ TopoMap loadMapUnchecked(const fs::path& dir) {
   require(meta.is_object() && meta.value("magic", std::string()) == kMapMagic,
           "map.json has no magic '{}': not a tango map", kMapMagic);
   const int version = meta.at("version").get<int>();
-  require(version == kMapVersion, "map version {}: this tango reads version {}", version, kMapVersion);
+  require(version == 1 || version == kMapVersion, "map version {}: this tango reads versions 1 and {}", version,
+          kMapVersion);
   TopoMap map;
   applyJson(fieldsOf(map.meta.camera), meta.at("camera"), "map.json camera");
   map.meta.camera.validate();
   applyJson(fieldsOf(map.meta.perception), meta.at("perception"), "map.json perception");
+  // Version 1 predates perception.place: its classical and dnn maps get vlad, as those presets now do.
+  if (version == 1 && !meta.at("perception").contains("place") && map.meta.perception.matcher != "gt")
+    map.meta.perception.place = "vlad";
   map.meta.perception.validate();
   map.meta.window = meta.at("window").get<int>();
   map.meta.source = meta.at("source").get<std::string>();
@@ -250,6 +256,10 @@ TopoMap loadMapUnchecked(const fs::path& dir) {
   require(map.graph.edges().size() == meta.at("edge_count").get<std::size_t>(),
           "graph.json has {} distinct edges, map.json says {}", map.graph.edges().size(),
           meta.at("edge_count").get<std::size_t>());
+  // Version 1 has no place descriptors: the localiser computes them from the map images.
+  if (version >= 2)
+    map.places = loadPlaces(
+        meta.at("places"), [&](const std::string& rel) { return readListed(dir, files, rel); }, image_count);
   map.validate();
   return map;
 }

@@ -4,6 +4,7 @@
 //   MAP/graph.json          nodes and edges
 //   MAP/segments/NNNNN.json one per teach image: segment boxes, RLE masks, descriptors
 //   MAP/images/NNNNN.png    teach RGB (optional)
+//   MAP/places/*.npy        place-recognition descriptors and vocabulary (version 2, optional)
 // Written atomically (a temporary folder renamed into place). Loading checks
 // everything and throws tango::Error naming the file and the problem; it never crashes
 // on a damaged or truncated map.
@@ -16,7 +17,7 @@
 namespace tango::topomap {
 
 inline constexpr const char* kMapMagic = "tango-topomap";
-inline constexpr int kMapVersion = 1;
+inline constexpr int kMapVersion = 2;  // written; versions 1 (no place descriptors) and 2 are read
 
 void saveMap(const TopoMap& map, const std::filesystem::path& dir);
 TopoMap loadMap(const std::filesystem::path& dir);

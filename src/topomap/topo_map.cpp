@@ -1,5 +1,7 @@
 #include "topomap/topo_map.hpp"
 
+#include <opencv2/core.hpp>
+
 #include "core/error.hpp"
 
 namespace tango::topomap {
@@ -22,6 +24,8 @@ std::size_t TopoMap::memoryBytes() const {
     for (const auto& s : segs.items)
       bytes += sizeof(s) + s.mask.total() * s.mask.elemSize() + s.descriptor.capacity() * sizeof(float);
   }
+  bytes += places.descriptors.total() * places.descriptors.elemSize();
+  bytes += places.vocabulary.total() * places.vocabulary.elemSize();
   return bytes;
 }
 
@@ -32,6 +36,18 @@ void TopoMap::validate() const {
           images.size(), segments.size());
   require(!meta.goal_node || (*meta.goal_node >= 0 && *meta.goal_node < graph.nodeCount()),
           "map: goal node {} outside 0..{}", meta.goal_node.value_or(-1), graph.nodeCount() - 1);
+  if (!places.empty()) {
+    require(places.kind == "vlad" || places.kind == "dnn", "map: place descriptors of kind '{}': expected vlad or dnn",
+            places.kind);
+    require(places.descriptors.type() == CV_32FC1 && places.descriptors.rows == imageCount(),
+            "map: {} place descriptor rows for {} images: expected one CV_32F row per image", places.descriptors.rows,
+            imageCount());
+    require(cv::checkRange(places.descriptors), "map: place descriptors have non-finite values");
+    require(places.kind != "vlad" || (places.vocabulary.type() == CV_32FC1 && !places.vocabulary.empty() &&
+                                      places.descriptors.cols == places.vocabulary.rows * places.vocabulary.cols),
+            "map: vlad place descriptors of {} values need a words x D vocabulary with words·D = {}",
+            places.descriptors.cols, places.descriptors.cols);
+  }
   int node = 0;
   for (int i = 0; i < imageCount(); ++i) {
     const auto& segs = segments[i];

@@ -22,18 +22,29 @@ struct MapMetadata {
   std::string source;                           // e.g. the episode folder
 };
 
+// Place recognition descriptors of the map images (topomap/place_index.hpp; map format
+// version 2). Empty when the map was built without (perception.place = none, gt matcher)
+// or read from a version-1 map: the localiser then computes them from the map images.
+struct PlaceData {
+  std::string kind;      // perception.place that made them: vlad | dnn ("" = none)
+  cv::Mat vocabulary;    // vlad: words x D CV_32F (trained on this map's images); else empty
+  cv::Mat descriptors;   // image_count x dims CV_32F, one unit (or zero) row per image; empty = none
+  bool empty() const { return descriptors.empty(); }
+};
+
 struct TopoMap {
   MapMetadata meta;
   std::vector<cv::Mat> images;                  // teach RGB (CV_8UC3), one per image; may be empty
   std::vector<perception::Segments> segments;   // per teach image, area-descending
   ObjectGraph graph;                            // nodes = segments, in image order
+  PlaceData places;                             // per-image place descriptors (may be empty)
 
   int imageCount() const { return static_cast<int>(segments.size()); }
   // Approximate heap + object footprint in bytes (images, masks, graph).
   std::size_t memoryBytes() const;
   // tango::Error unless graph nodes mirror the segments one to one (image, index, area,
-  // bbox, instance id), images, when present, match the segments' size and goal_node
-  // is a node of the graph.
+  // bbox, instance id), images, when present, match the segments' size, goal_node
+  // is a node of the graph and place descriptors, when present, have one finite row per image.
   void validate() const;
 };
 

@@ -28,12 +28,18 @@ struct TopologicalGoalConfig {
 class TopologicalGoalSource {
  public:
   // Keeps references to map and matcher. The goal is `goal_node` (selectGoalNode or
-  // the map's stored goal); its image caps the localisation window.
+  // the map's stored goal); its image caps the localisation window. `start_image` unknown
+  // (nullopt): the first step searches the whole map (Localizer). `prepared`: the map's
+  // features and place index (prepareLocalization), shared between runs; computed here
+  // when null.
   TopologicalGoalSource(const TopoMap& map, const perception::SegmentMatcher& matcher, int goal_node,
-                        const TopologicalGoalConfig& config = {}, std::optional<int> start_image = std::nullopt);
+                        const TopologicalGoalConfig& config = {}, std::optional<int> start_image = std::nullopt,
+                        const MapLocalizationData* prepared = nullptr);
 
   // One step: `segments` are the query view's segments (perception not included).
   GoalMask step(const Observation& obs, const perception::Segments& segments);
+  // `query`: the matcher's features of `obs`, when the caller has them already.
+  GoalMask step(const Observation& obs, const perception::FrameFeatures& query, const perception::Segments& segments);
   GoalMask step(const perception::FrameFeatures& query, const perception::Segments& segments);
   const LocalizeResult& lastLocalization() const { return last_; }
   const GlobalPlanner& planner() const { return planner_; }

@@ -5,6 +5,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/error.hpp"
+#include "perception/classical_fixtures.hpp"
 #include "topomap_fixtures.hpp"
 
 namespace tango::topomap {
@@ -83,6 +84,89 @@ TEST_F(LocalizerTest, WindowNeverPassesTheGoalImage) {
   for (const auto& m : r.matches) EXPECT_LE(f_.map.graph.node(m.node).image, 15);
 }
 
+// Views of an appearance-mapped run (SIFT + VLAD place recognition, no instance ids used).
+class PlaceLocalizerTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { f_ = new test::GtFixture(test::makeClassicalFixture(60)); }
+  static void TearDownTestSuite() { delete f_; }
+  Localizer make(std::optional<int> start, LocalizerConfig config = {}) const {
+    return Localizer(f_->map, *f_->matcher, prepared().features, f_->map.imageCount() - 1, config, start,
+                     prepared().places);
+  }
+  static const MapLocalizationData& prepared() {
+    static const MapLocalizationData data = prepareLocalization(f_->map, *f_->matcher);
+    return data;
+  }
+  // The view `quarter` quarter-images along the run.
+  static Observation view(int quarter) { return renderSyntheticView(f_->run, quarter * f_->run.config.step_px / 4); }
+  static LocalizeResult step(Localizer& loc, const Observation& obs) {
+    return loc.localize(obs, f_->segmenter->segment(obs));
+  }
+  static test::GtFixture* f_;
+};
+test::GtFixture* PlaceLocalizerTest::f_ = nullptr;
+
+TEST_F(PlaceLocalizerTest, LocalisesTheMapsImagesWithTheStartUnknown) {
+  ASSERT_NE(prepared().places, nullptr);
+  int within = 0, views = 0;
+  for (int k = 0; k < f_->map.imageCount(); k += 2, ++views) {
+    Localizer loc = make(std::nullopt);
+    const auto r = step(loc, view(4 * k + 1));  // a quarter image past teach image k
+    ASSERT_FALSE(r.lost()) << k;
+    EXPECT_TRUE(r.place_search) << k;
+    within += std::abs(r.image - k) <= 1;
+  }
+  EXPECT_EQ(within, views);  // every start found from one view, by ranking + 5 verifications
+}
+
+TEST_F(PlaceLocalizerTest, RecoversAfterADeliberatelyLostStretch) {
+  // Another place: textured rectangles, nothing like the striped objects of the run.
+  const auto elsewhere = [](int k) {
+    const auto scene = tango::test::rectangleScene(100 + k);
+    return Observation{scene.rgb, cv::Mat(), scene.labels + 1000};
+  };
+  for (const int reloc_rad_max : {15, 4}) {  // 4: no widening, only place recognition can recover
+    LocalizerConfig config;
+    config.reloc_rad_max = reloc_rad_max;
+    Localizer loc = make(0, config);
+    for (int q = 0; q <= 40; ++q) ASSERT_LE(std::abs(step(loc, view(q)).image - q / 4), 1) << q;
+    int lost = 0;
+    for (int k = 0; k < 10; ++k) lost += step(loc, elsewhere(k)).lost();
+    EXPECT_GE(lost, 9) << "frames from elsewhere must not localise";
+    // The robot reappears 35 images further on (beyond any widened window).
+    int recovered_after = -1;
+    for (int q = 4 * 45; q <= 4 * 50; ++q) {
+      const auto r = step(loc, view(q));
+      if (recovered_after < 0 && !r.lost() && std::abs(r.image - q / 4) <= 1) {
+        recovered_after = q - 4 * 45;
+        EXPECT_TRUE(r.place_search);
+        EXPECT_EQ(r.status, LocalizeStatus::kRelocalized);
+      }
+      if (recovered_after >= 0) {
+        EXPECT_LE(std::abs(r.image - q / 4), 1) << q;
+      }
+    }
+    EXPECT_EQ(recovered_after, 0) << "reloc_rad_max " << reloc_rad_max;  // the first view back
+  }
+}
+
+TEST_F(PlaceLocalizerTest, BayesAndVoteBothFollowTheRunAndBayesLagsLess) {
+  double abs_error[2] = {0, 0};
+  int i = 0;
+  for (const char* filter : {"bayes", "vote"}) {
+    LocalizerConfig config;
+    config.filter = filter;
+    Localizer loc = make(0, config);
+    for (int q = 0; q < 4 * 59; ++q) {
+      const auto r = step(loc, view(q));
+      ASSERT_FALSE(r.lost()) << filter << " " << q;
+      abs_error[i] += std::abs(r.image - q / 4);
+    }
+    ++i;
+  }
+  EXPECT_LT(abs_error[0], abs_error[1]) << "bayes " << abs_error[0] << " vote " << abs_error[1];
+}
+
 TEST_F(LocalizerTest, RejectsBadConstruction) {
   auto features = extractMapFeatures(f_.map, *f_.matcher);
   EXPECT_THROW(Localizer(f_.map, *f_.matcher, features, 40), Error);
@@ -95,6 +179,16 @@ TEST_F(LocalizerTest, RejectsBadConstruction) {
   bad = {};
   bad.reloc_rad_max = 2;
   EXPECT_THROW(bad.validate(), Error);
+  bad = {};
+  bad.place_min_matches = 0;
+  EXPECT_THROW(bad.validate(), Error);
+  bad = {};
+  bad.filter = "mode";
+  EXPECT_THROW(bad.validate(), Error);
+  // A place index of another map size.
+  const auto classical = test::makeClassicalFixture(10);
+  const auto places = makePlaceIndex(classical.map, extractMapFeatures(classical.map, *classical.matcher));
+  EXPECT_THROW(Localizer(f_.map, *f_.matcher, extractMapFeatures(f_.map, *f_.matcher), 10, {}, 0, places), Error);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #pragma once
 // Shared fixtures of the topomap tests: a generated teach run and its gt map.
+#include "perception/classical/feature_matcher.hpp"
 #include "perception/gt/gt_backends.hpp"
+#include "perception/perception_config.hpp"
 #include "topomap/map_builder.hpp"
 #include "topomap/synthetic_teach_run.hpp"
 
@@ -23,6 +25,26 @@ inline GtFixture makeGtFixture(int images = 40, std::uint64_t seed = 1, bool wit
   f.segmenter = perception::makeGtSegmenter({}, {});
   f.matcher = perception::makeGtSegmentMatcher();
   MapMetadata meta;
+  meta.camera.width = c.width;
+  meta.camera.height = c.height;
+  meta.goal_instance_id = f.run.goal_instance_id;
+  f.map = buildMap(f.run.frames, *f.segmenter, *f.matcher, {}, meta);
+  return f;
+}
+
+// The same run mapped by appearance: gt segments (masks only matter) and the classical
+// SIFT matcher, with VLAD place recognition trained on the map's images (classical preset).
+inline GtFixture makeClassicalFixture(int images = 40, std::uint64_t seed = 1) {
+  GtFixture f;
+  SyntheticTeachConfig c;
+  c.image_count = images;
+  c.seed = seed;
+  f.run = makeSyntheticTeachRun(c);
+  f.segmenter = perception::makeGtSegmenter({}, {});
+  MapMetadata meta;
+  meta.perception = perception::perceptionPreset("classical");
+  meta.perception.segmenter = "gt";
+  f.matcher = perception::makeFeatureMatcher(meta.perception.classical.matcher);
   meta.camera.width = c.width;
   meta.camera.height = c.height;
   meta.goal_instance_id = f.run.goal_instance_id;

@@ -64,10 +64,20 @@ void GeometricTraversabilityConfig::validate() const {
           "{}.segment_mixed_band = {}: expected in [0, 0.5]", s, segment_mixed_band);
 }
 
+void VladConfig::validate() const {
+  const char* s = "classical.vlad";
+  require(words >= 1 && words <= 1024, "{}.words = {}: expected in [1, 1024]", s, words);
+  require(max_training_descriptors >= words && max_training_descriptors <= 10'000'000,
+          "{}.max_training_descriptors = {}: expected in [words ({}), 10000000]", s, max_training_descriptors, words);
+  require(kmeans_iterations >= 1 && kmeans_iterations <= 1000, "{}.kmeans_iterations = {}: expected in [1, 1000]", s,
+          kmeans_iterations);
+}
+
 void ClassicalConfig::validate() const {
   segmenter.validate();
   matcher.validate();
   traversability.validate();
+  vlad.validate();
 }
 
 }  // namespace tango::perception

@@ -1,6 +1,7 @@
 #pragma once
 // Settings of the classical perception back-ends: they need no learned weights
-// (Felzenszwalb graph segmentation, SIFT/ORB matching, ground-plane traversability).
+// (Felzenszwalb graph segmentation, SIFT/ORB matching, ground-plane traversability,
+// VLAD place recognition).
 #include <cstdint>
 #include <string>
 
@@ -54,6 +55,22 @@ struct FeatureMatcherConfig {
   }
 };
 
+// Place recognition by VLAD over the matcher's local descriptors (vlad.hpp).
+struct VladConfig {
+  int words = 32;                         // vocabulary size (k-means clusters); the descriptor has words·D floats
+  int max_training_descriptors = 20000;   // local descriptors of the map images the k-means sees (evenly taken)
+  int kmeans_iterations = 10;             // Lloyd iterations after k-means++ seeding
+  std::uint64_t seed = 1;                 // k-means++ seeding (the vocabulary is deterministic)
+  void validate() const;
+  template <class V>
+  void visit(V&& v) {
+    v("words", words, "vocabulary size (k-means clusters)");
+    v("max_training_descriptors", max_training_descriptors, "local descriptors the vocabulary is trained on");
+    v("kmeans_iterations", kmeans_iterations, "k-means iterations");
+    v("seed", seed, "k-means++ seed");
+  }
+};
+
 struct GeometricTraversabilityConfig {
   double camera_pitch_deg = 0.0;   // camera pitched down by this angle (0 = optical axis horizontal)
   double tolerance_m = 0.05;       // a point within this distance of the ground plane is floor
@@ -86,12 +103,14 @@ struct ClassicalConfig {
   GraphSegmenterConfig segmenter;
   FeatureMatcherConfig matcher;
   GeometricTraversabilityConfig traversability;
+  VladConfig vlad;
   void validate() const;
   template <class V>
   void visit(V&& v) {
     v("segmenter", segmenter, "graph-based segmentation");
     v("matcher", matcher, "keypoint matching and segment voting");
     v("traversability", traversability, "ground plane from depth and camera height");
+    v("vlad", vlad, "VLAD place recognition over the matcher's local descriptors");
   }
 };
 

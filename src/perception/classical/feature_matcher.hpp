@@ -21,6 +21,7 @@ class KeypointFeatures final : public FrameFeatures {
   int width = 0, height = 0;         // image size
   std::vector<cv::KeyPoint> keypoints;
   cv::Mat descriptors;               // one row per keypoint (CV_32F for SIFT, CV_8U for ORB)
+  const cv::Mat* localDescriptors() const override { return &descriptors; }
 };
 
 // Keypoints of an RGB (CV_8UC3) image; tango::Error on an empty image or another type.

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/ximgproc/segmentation.hpp>
 #include <queue>
 #include <unordered_map>
 
 #include "core/error.hpp"
+#include "perception/classical/felzenszwalb.hpp"
 
 namespace tango::perception {
 namespace {
@@ -191,16 +191,13 @@ Segments graphSegment(const cv::Mat& rgb, const GraphSegmenterConfig& config) {
   rgb.convertTo(rgb_f, CV_32FC3, 1.0 / 255.0);
   cv::cvtColor(rgb_f, lab, cv::COLOR_RGB2Lab);
 
-  auto fh = cv::ximgproc::segmentation::createGraphSegmentation(config.sigma, static_cast<float>(config.k),
-                                                                  config.graph_min_size_px);
-  cv::Mat fh_labels;
-  fh->processImage(lab, fh_labels);
-  // Colours for merging are blurred like the graph's input so texture does not dominate the means.
+  // One blur feeds the graph and the merging colours (so texture does not dominate the means).
   cv::Mat lab_blur;
   if (config.sigma > 0)
     cv::GaussianBlur(lab, lab_blur, cv::Size(0, 0), config.sigma);
   else
     lab_blur = lab;
+  const cv::Mat fh_labels = felzenszwalbLabels(lab_blur, config.k, config.graph_min_size_px);
   const int image_area = rgb.rows * rgb.cols;
   const int min_area = std::max(1, static_cast<int>(std::ceil(config.min_area_fraction * image_area)));
   const cv::Mat labels = mergeRegions(fh_labels, lab_blur, config.merge_lab_distance, min_area, config.min_thickness_px);

@@ -1,5 +1,5 @@
 #pragma once
-// Classical segmenter: Felzenszwalb-Huttenlocher graph segmentation (OpenCV ximgproc) in
+// Classical segmenter: Felzenszwalb-Huttenlocher graph segmentation (felzenszwalb.hpp) in
 // CIE Lab, then region merging on the adjacency graph: adjacent regions of similar mean
 // colour merge, regions below the minimum area or thinner than the minimum thickness (blurred
 // edges between two regions) merge into their most similar neighbour,

@@ -72,12 +72,20 @@ void LightGlueConfig::validate() const {
           "perception.dnn.lightglue.mnn_min_similarity = {}: expected in [-1, 1]", mnn_min_similarity);
 }
 
+void GlobalDescriptorConfig::validate() const {
+  requirePath(model, "global_descriptor.model");
+  require(!input.empty() && !output.empty(), "perception.dnn.global_descriptor.input/output: expected tensor names");
+  require(input_width >= 8 && input_width <= 4096 && input_height >= 8 && input_height <= 4096,
+          "perception.dnn.global_descriptor input {}x{}: expected sides in [8, 4096]", input_width, input_height);
+}
+
 void DnnConfig::validate() const {
   fastsam.validate();
   depth_anything.validate();
   clip.validate();
   superpoint.validate();
   lightglue.validate();
+  global_descriptor.validate();
 }
 
 }  // namespace tango::perception

@@ -129,12 +129,32 @@ struct LightGlueConfig {
   }
 };
 
+// Global image descriptor export (NetVLAD / CosPlace style, place recognition):
+// <input> [1,3,H,W] (ImageNet mean/std) -> <output> [1,D]; tango L2-normalises the vector.
+struct GlobalDescriptorConfig {
+  std::string model = "models/global_descriptor.onnx";  // ONNX export
+  std::string input = "image";       // input tensor name of the export
+  std::string output = "descriptor";  // output tensor name of the export
+  int input_width = 320;             // the frame is resized (bilinear) to input_width x input_height
+  int input_height = 240;
+  void validate() const;
+  template <class V>
+  void visit(V&& v) {
+    v("model", model, "global image descriptor ONNX export (NetVLAD / CosPlace style)");
+    v("input", input, "input tensor name");
+    v("output", output, "output tensor name");
+    v("input_width", input_width, "net input width, pixels");
+    v("input_height", input_height, "net input height, pixels");
+  }
+};
+
 struct DnnConfig {
   FastSamConfig fastsam;
   DepthAnythingConfig depth_anything;
   ClipConfig clip;
   SuperPointConfig superpoint;
   LightGlueConfig lightglue;
+  GlobalDescriptorConfig global_descriptor;
   void validate() const;
   template <class V>
   void visit(V&& v) {
@@ -143,6 +163,7 @@ struct DnnConfig {
     v("clip", clip, "CLIP traversability");
     v("superpoint", superpoint, "SuperPoint keypoints");
     v("lightglue", lightglue, "LightGlue matcher");
+    v("global_descriptor", global_descriptor, "global image descriptor for place recognition");
   }
 };
 

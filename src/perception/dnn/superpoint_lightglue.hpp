@@ -58,6 +58,7 @@ class SuperPointFeatures final : public FrameFeatures {
   cv::Mat descriptors;                 // keypoints x D, unit rows
   cv::Size net_size;                   // SuperPoint input size
   cv::Size image_size;                 // image the keypoints are in
+  const cv::Mat* localDescriptors() const override { return &descriptors; }
 };
 
 // Loads SuperPoint and, unless lightglue.model is empty, LightGlue; checks both with a

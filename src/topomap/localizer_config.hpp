@@ -1,0 +1,49 @@
+#pragma once
+// Settings of the localiser (localizer.hpp) and its temporal filter over the teach index
+// (index_filter.hpp). Defaults: the reference's window (spec §8.1) and what
+// docs/topomap.md measures for place recognition and the filter.
+#include <string>
+
+namespace tango::topomap {
+
+struct LocalizerConfig {
+  int loc_radius = 4;       // window diameter = 2·loc_radius images (spec §8.1)
+  int reloc_rad_add = 2;    // each relocalisation grows the radius by this
+  int reloc_rad_max = 15;   // ... up to this radius
+  int subsample_ref = 1;    // stride over the window's images
+  int min_num_matches = 0;  // lost ⇔ matched pairs <= this
+  int history_size = 8;     // vote filter: steps of matched nodes in the mode vote
+  // Place recognition (place_index.hpp), when the map has it: with an unknown start and when
+  // the window search is lost, the most similar map images are verified by segment matching.
+  int place_candidates = 5;     // images verified per global search (0 = place recognition off)
+  int place_min_matches = 2;    // a candidate is verified with at least this many segment matches
+  // Temporal filter over the teach index (index_filter.hpp).
+  std::string filter = "bayes";    // bayes | vote (the reference's mode over history_size steps)
+  int motion_backward_images = 1;  // bayes: the estimate may move back this many images per step
+  int motion_forward_images = 2;   // bayes: ... and forward this many
+  double motion_stay = 0.7;        // bayes: probability of staying at the same image in one step
+  double motion_backward = 0.1;    // bayes: probability of moving back (forward gets the rest)
+  double match_weight = 1.0;       // bayes: log-likelihood added per query segment matched to an image
+  double uniform_mixing = 0.01;    // bayes: belief mixed with uniform each step (recovers from a wrong peak)
+  void validate() const;
+  template <class V>
+  void visit(V&& v) {
+    v("loc_radius", loc_radius, "localisation window radius, images");
+    v("reloc_rad_add", reloc_rad_add, "radius added per relocalisation attempt, images");
+    v("reloc_rad_max", reloc_rad_max, "largest relocalisation radius, images");
+    v("subsample_ref", subsample_ref, "stride over the window's images");
+    v("min_num_matches", min_num_matches, "lost when matched pairs <= this");
+    v("history_size", history_size, "vote filter: steps of matched nodes voting for the image");
+    v("place_candidates", place_candidates, "map images verified per place-recognition search (0 = off)");
+    v("place_min_matches", place_min_matches, "segment matches that verify a place candidate");
+    v("filter", filter, "temporal filter over the teach index: bayes | vote");
+    v("motion_backward_images", motion_backward_images, "bayes: largest move back per step, images");
+    v("motion_forward_images", motion_forward_images, "bayes: largest move forward per step, images");
+    v("motion_stay", motion_stay, "bayes: probability of staying at the image");
+    v("motion_backward", motion_backward, "bayes: probability of moving back");
+    v("match_weight", match_weight, "bayes: log-likelihood per matched segment");
+    v("uniform_mixing", uniform_mixing, "bayes: uniform share mixed into the belief per step");
+  }
+};
+
+}  // namespace tango::topomap
