@@ -26,6 +26,23 @@ TEST(Npy, RoundTripsEveryDtype) {
   }
 }
 
+TEST(Npy, InMemoryBytesAreTheFileBytes) {
+  const fs::path dir = test::tempDir("npy_bytes");
+  cv::Mat a(3, 6, CV_32FC1);
+  cv::randu(a, -1, 1);
+  writeNpy(dir / "a.npy", a);
+  const std::string bytes = encodeNpy(a);
+  EXPECT_EQ(bytes, test::readBytes(dir / "a.npy"));
+  EXPECT_EQ(cv::norm(decodeNpy(bytes, "a"), a, cv::NORM_INF), 0.0);
+  try {
+    decodeNpy(bytes.substr(0, bytes.size() - 4), "places/descriptors.npy");
+    ADD_FAILURE() << "accepted a truncated array";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("places/descriptors.npy"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(encodeNpy(cv::Mat()), Error);
+}
+
 TEST(Npy, RejectsDamage) {
   const fs::path dir = test::tempDir("npy_bad");
   cv::Mat a(4, 4, CV_32FC1, cv::Scalar(1.0f));

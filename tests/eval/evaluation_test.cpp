@@ -91,6 +91,25 @@ TEST(Evaluation, RefusesToMixConfigurations) {
   EXPECT_THROW(evaluateDataset(dataset(), dir, c, false), Error);
 }
 
+TEST(Evaluation, UnknownStartNoGtRunsRecordIt) {
+  const auto dir = test::tempDir("unknown_start");
+  EvalConfig c = smallConfig();
+  c.controllers = {"tango"};
+  c.goal_sources = {"no-gt"};
+  c.max_steps = 20;  // bookkeeping: the localiser starts without the teach image and the result says so
+  c.start_image = "unknown";
+  evaluateDataset(dataset(), dir, c, false);
+  const auto results = readResults(dir / "results.jsonl");
+  ASSERT_EQ(results.size(), 2u);
+  for (const auto& r : results) {
+    EXPECT_EQ(r.start_image, "unknown");
+    EXPECT_NE(r.outcome, Outcome::kError) << r.error;
+  }
+  c.start_image = "known";  // another configuration: refused in the same folder
+  EXPECT_THROW(evaluateDataset(dataset(), dir, c, false), Error);
+  EXPECT_THROW(loadEvalConfig("", {"start_image=maybe"}), Error);
+}
+
 TEST(Evaluation, MalformedDatasetsAndConfigsAreErrors) {
   const auto dir = test::tempDir("bad");
   EXPECT_THROW(evaluateDataset(dir / "missing", dir / "out", smallConfig(), false), Error);
