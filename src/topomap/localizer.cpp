@@ -18,6 +18,7 @@ void LocalizerConfig::validate() const {
           place_candidates);
   require(place_min_matches >= 1, "localizer.place_min_matches = {}: expected >= 1", place_min_matches);
   requireOneOf("localizer.filter", filter, {"bayes", "vote"});
+  requireOneOf("localizer.evidence", evidence, {"segments", "votes"});
   require(history_size >= 1, "localizer.history_size = {}: expected >= 1", history_size);
   require(motion_backward_images >= 0 && motion_backward_images <= 100,
           "localizer.motion_backward_images = {}: expected in [0, 100]", motion_backward_images);
@@ -63,6 +64,7 @@ struct Localizer::Search {
   const perception::Segments& segments;
   std::vector<NodeMatch> matches;
   std::vector<int> match_image;  // image of each match
+  std::vector<int> match_votes;  // its shared keypoint matches
 };
 
 Localizer::Localizer(const TopoMap& map, const perception::SegmentMatcher& matcher,
@@ -106,6 +108,7 @@ void Localizer::matchWindow(Search& s, int begin, int end) {
       if (m.target < 0 || m.target >= map_->graph.nodeCountOf(i)) continue;
       s.matches.push_back({m.source, first + m.target});
       s.match_image.push_back(i);
+      s.match_votes.push_back(m.votes);
       ++counts_[i];
     }
   }
@@ -132,10 +135,12 @@ bool Localizer::placeSearch(Search& s, LocalizeResult& result) {
       continue;
     }
     s.matches[kept] = s.matches[k];
+    s.match_votes[kept] = s.match_votes[k];
     s.match_image[kept++] = image;
   }
   s.matches.resize(kept);
   s.match_image.resize(kept);
+  s.match_votes.resize(kept);
   if (best < 0 || static_cast<int>(kept) <= config_.min_num_matches) return false;
   filter_->reset(best);
   return true;
@@ -190,7 +195,7 @@ LocalizeResult Localizer::localize(const Observation& obs, const perception::Fra
   }
   std::fill(searched_.begin(), searched_.end(), 0);
   std::fill(counts_.begin(), counts_.end(), 0);
-  Search s{obs, query, segments, {}, {}};
+  Search s{obs, query, segments, {}, {}, {}};
   const int ub_cap = goal_image_ + 1;
   if (started_) {
     windowSearch(s, result);
@@ -214,6 +219,10 @@ LocalizeResult Localizer::localize(const Observation& obs, const perception::Fra
     return result;
   }
   started_ = true;
+  // The filter's evidence per image: matched segments, or their votes (bayes, evidence = votes).
+  const bool votes = config_.filter == "bayes" && config_.evidence == "votes";
+  std::fill(counts_.begin(), counts_.end(), 0);
+  for (std::size_t k = 0; k < s.matches.size(); ++k) counts_[s.match_image[k]] += votes ? s.match_votes[k] : 1;
   result.image = filter_->step(counts_);
   result.matches = std::move(s.matches);
   return result;

@@ -23,7 +23,9 @@ struct LocalizerConfig {
   int motion_forward_images = 2;   // bayes: ... and forward this many
   double motion_stay = 0.7;        // bayes: probability of staying at the same image in one step
   double motion_backward = 0.1;    // bayes: probability of moving back (forward gets the rest)
-  double match_weight = 1.0;       // bayes: log-likelihood added per query segment matched to an image
+  std::string evidence = "votes";  // bayes: what an image's matches weigh: votes (their shared keypoint matches) |
+                                   // segments (matched query segments; images behind see them all, so it lags)
+  double match_weight = 0.1;       // bayes: log-likelihood added per vote (or per matched segment)
   double uniform_mixing = 0.01;    // bayes: belief mixed with uniform each step (recovers from a wrong peak)
   void validate() const;
   template <class V>
@@ -41,7 +43,8 @@ struct LocalizerConfig {
     v("motion_forward_images", motion_forward_images, "bayes: largest move forward per step, images");
     v("motion_stay", motion_stay, "bayes: probability of staying at the image");
     v("motion_backward", motion_backward, "bayes: probability of moving back");
-    v("match_weight", match_weight, "bayes: log-likelihood per matched segment");
+    v("evidence", evidence, "bayes: segments | votes (shared keypoint matches) weigh an image's matches");
+    v("match_weight", match_weight, "bayes: log-likelihood per matched segment (or vote)");
     v("uniform_mixing", uniform_mixing, "bayes: uniform share mixed into the belief per step");
   }
 };

@@ -9,9 +9,12 @@
 namespace tango::topomap {
 namespace {
 
+// The filter on counts of matched segments, one unit of log-likelihood each.
 LocalizerConfig withFilter(const std::string& filter) {
   LocalizerConfig c;
   c.filter = filter;
+  c.evidence = "segments";
+  c.match_weight = 1.0;
   return c;
 }
 

@@ -11,10 +11,19 @@
 namespace tango::topomap {
 namespace {
 
+// The gt matcher gives every segment match one vote (no keypoints), so its filter
+// evidence is the count of matched segments at one unit of log-likelihood each.
+LocalizerConfig gtConfig() {
+  LocalizerConfig c;
+  c.evidence = "segments";
+  c.match_weight = 1.0;
+  return c;
+}
+
 class LocalizerTest : public ::testing::Test {
  protected:
   void SetUp() override { f_ = test::makeGtFixture(40); }
-  Localizer make(std::optional<int> start = std::nullopt, LocalizerConfig config = {}) {
+  Localizer make(std::optional<int> start = std::nullopt, LocalizerConfig config = gtConfig()) {
     return Localizer(f_.map, *f_.matcher, extractMapFeatures(f_.map, *f_.matcher), f_.map.imageCount() - 1, config,
                      start);
   }
@@ -77,7 +86,7 @@ TEST_F(LocalizerTest, LostKeepsThePreviousEstimateAndNeverThrows) {
 }
 
 TEST_F(LocalizerTest, WindowNeverPassesTheGoalImage) {
-  Localizer loc(f_.map, *f_.matcher, extractMapFeatures(f_.map, *f_.matcher), 15, {}, 14);
+  Localizer loc(f_.map, *f_.matcher, extractMapFeatures(f_.map, *f_.matcher), 15, gtConfig(), 14);
   const Observation obs = viewNear(30);
   const auto r = loc.localize(obs, f_.segmenter->segment(obs));
   EXPECT_LE(r.window_end, 16);
@@ -173,7 +182,7 @@ TEST_F(LocalizerTest, RejectsBadConstruction) {
   EXPECT_THROW(Localizer(f_.map, *f_.matcher, features, 39, {}, -1), Error);
   features.pop_back();
   EXPECT_THROW(Localizer(f_.map, *f_.matcher, features, 10), Error);
-  LocalizerConfig bad;
+  LocalizerConfig bad = gtConfig();
   bad.loc_radius = 0;
   EXPECT_THROW(make(0, bad), Error);
   bad = {};
@@ -184,6 +193,9 @@ TEST_F(LocalizerTest, RejectsBadConstruction) {
   EXPECT_THROW(bad.validate(), Error);
   bad = {};
   bad.filter = "mode";
+  EXPECT_THROW(bad.validate(), Error);
+  bad = {};
+  bad.evidence = "pixels";
   EXPECT_THROW(bad.validate(), Error);
   // A place index of another map size.
   const auto classical = test::makeClassicalFixture(10);

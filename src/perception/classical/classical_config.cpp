@@ -35,6 +35,8 @@ void FeatureMatcherConfig::validate() const {
           "{}.sift_contrast_threshold = {}: expected in (0, 1)", s, sift_contrast_threshold);
   require(orb_fast_threshold >= 1 && orb_fast_threshold <= 255, "{}.orb_fast_threshold = {}: expected in [1, 255]", s,
           orb_fast_threshold);
+  require(orb_patch_size >= 7 && orb_patch_size <= 63, "{}.orb_patch_size = {}: expected in [7, 63]", s,
+          orb_patch_size);
   require(finite(ratio) && ratio > 0.0 && ratio <= 1.0, "{}.ratio = {}: expected in (0, 1]", s, ratio);
   require(finite(ransac_threshold_px) && ransac_threshold_px > 0.0, "{}.ransac_threshold_px = {}: expected > 0", s,
           ransac_threshold_px);

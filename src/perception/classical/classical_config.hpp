@@ -33,6 +33,7 @@ struct FeatureMatcherConfig {
   int max_keypoints = 1000;       // strongest keypoints kept per frame
   double sift_contrast_threshold = 0.01;  // SIFT DoG contrast threshold (OpenCV default 0.04: too few at 320×240)
   int orb_fast_threshold = 10;    // ORB FAST threshold, grey levels (OpenCV default 20)
+  int orb_patch_size = 31;        // ORB descriptor patch and border margin, pixels (OpenCV default 31)
   double ratio = 0.8;             // Lowe ratio: best / second-best descriptor distance below this
   double ransac_threshold_px = 2.0;  // epipolar distance of a fundamental-matrix inlier, pixels
   double ransac_confidence = 0.999;  // RANSAC confidence
@@ -46,6 +47,7 @@ struct FeatureMatcherConfig {
     v("max_keypoints", max_keypoints, "strongest keypoints kept per frame");
     v("sift_contrast_threshold", sift_contrast_threshold, "SIFT DoG contrast threshold");
     v("orb_fast_threshold", orb_fast_threshold, "ORB FAST corner threshold, grey levels");
+    v("orb_patch_size", orb_patch_size, "ORB descriptor patch size = border without keypoints, pixels");
     v("ratio", ratio, "Lowe ratio test threshold");
     v("ransac_threshold_px", ransac_threshold_px, "fundamental-matrix RANSAC inlier distance, pixels");
     v("ransac_confidence", ransac_confidence, "RANSAC confidence");

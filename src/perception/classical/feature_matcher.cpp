@@ -13,8 +13,8 @@ namespace {
 
 cv::Ptr<cv::Feature2D> makeDetector(const FeatureMatcherConfig& config) {
   if (config.feature == "orb")
-    return cv::ORB::create(config.max_keypoints, 1.2f, 8, 31, 0, 2, cv::ORB::HARRIS_SCORE, 31,
-                           config.orb_fast_threshold);
+    return cv::ORB::create(config.max_keypoints, 1.2f, 8, config.orb_patch_size, 0, 2, cv::ORB::HARRIS_SCORE,
+                           config.orb_patch_size, config.orb_fast_threshold);
   return cv::SIFT::create(config.max_keypoints, 3, config.sift_contrast_threshold);
 }
 

@@ -9,9 +9,6 @@
 namespace tango::perception {
 namespace {
 
-const std::array<float, 3> kImageNetMean{0.485f, 0.456f, 0.406f};
-const std::array<float, 3> kImageNetStd{0.229f, 0.224f, 0.225f};
-
 class DepthAnything final : public DepthSource {
  public:
   DepthAnything(const DepthAnythingConfig& config, cv::Size image_size)

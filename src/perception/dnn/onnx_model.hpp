@@ -40,6 +40,10 @@ class OnnxModel {
 std::vector<int> blobShape(const cv::Mat& blob);
 std::string shapeString(const std::vector<int>& shape);
 
+// The ImageNet normalisation most image backbones are trained with (normalizedBlob).
+inline constexpr std::array<float, 3> kImageNetMean{0.485f, 0.456f, 0.406f};
+inline constexpr std::array<float, 3> kImageNetStd{0.229f, 0.224f, 0.225f};
+
 // NCHW float blob of RGB CV_8UC3 images of one size: plane c = (x / 255 - mean[c]) / std[c];
 // with swap_rb the planes are filled from B, G, R (the reference's channel quirk).
 cv::Mat normalizedBlob(const std::vector<cv::Mat>& rgb_images, const std::array<float, 3>& mean,
