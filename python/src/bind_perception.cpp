@@ -47,12 +47,14 @@ void bindPerception(py::module_& parent) {
   bindConfig<GraphSegmenterConfig>(m, "GraphSegmenterConfig", "Felzenszwalb graph segmentation.");
   bindConfig<FeatureMatcherConfig>(m, "FeatureMatcherConfig", "SIFT / ORB keypoint matching.");
   bindConfig<GeometricTraversabilityConfig>(m, "GeometricTraversabilityConfig", "Ground-plane traversability.");
+  bindConfig<VladConfig>(m, "VladConfig", "VLAD place recognition over the matcher's local descriptors.");
   bindConfig<ClassicalConfig>(m, "ClassicalConfig", "Weight-free back-ends.");
   bindConfig<FastSamConfig>(m, "FastSamConfig", "FastSAM ONNX segmenter.");
   bindConfig<DepthAnythingConfig>(m, "DepthAnythingConfig", "Depth Anything ONNX metric depth.");
   bindConfig<ClipConfig>(m, "ClipConfig", "CLIP ONNX traversability.");
   bindConfig<SuperPointConfig>(m, "SuperPointConfig", "SuperPoint ONNX keypoints.");
   bindConfig<LightGlueConfig>(m, "LightGlueConfig", "LightGlue ONNX matcher.");
+  bindConfig<GlobalDescriptorConfig>(m, "GlobalDescriptorConfig", "ONNX global image descriptor (place recognition).");
   bindConfig<DnnConfig>(m, "DnnConfig", "ONNX foundation-model back-ends (docs/models.md).");
   bindConfig<PerceptionConfig>(m, "PerceptionConfig", "Which back-end serves each perception component.");
   m.def("perception_preset", &perceptionPreset, py::arg("name"), "The 'gt', 'classical' or 'dnn' preset.");

@@ -20,6 +20,7 @@ class EvalConfig:
     threads: int
     pictures: bool
     record_episodes: int
+    start_image: str
     perception_preset: str
     perception: tango.perception.PerceptionConfig
     tango: tango.control.TangoControllerConfig

@@ -47,6 +47,7 @@ class FeatureMatcherConfig:
     max_keypoints: int
     sift_contrast_threshold: float
     orb_fast_threshold: int
+    orb_patch_size: int
     ratio: float
     ransac_threshold_px: float
     ransac_confidence: float
@@ -90,6 +91,7 @@ class ClassicalConfig:
     segmenter: tango.perception.GraphSegmenterConfig
     matcher: tango.perception.FeatureMatcherConfig
     traversability: tango.perception.GeometricTraversabilityConfig
+    vlad: tango.perception.VladConfig
     def to_dict(self) -> dict: ...
     @staticmethod
     def from_dict(values: dict) -> tango.perception.ClassicalConfig: ...
@@ -206,6 +208,7 @@ class DnnConfig:
     clip: tango.perception.ClipConfig
     superpoint: tango.perception.SuperPointConfig
     lightglue: tango.perception.LightGlueConfig
+    global_descriptor: tango.perception.GlobalDescriptorConfig
     def to_dict(self) -> dict: ...
     @staticmethod
     def from_dict(values: dict) -> tango.perception.DnnConfig: ...
@@ -222,6 +225,7 @@ class PerceptionConfig:
     matcher: str
     depth: str
     traversability: str
+    place: str
     gt: tango.perception.GtConfig
     classical: tango.perception.ClassicalConfig
     dnn: tango.perception.DnnConfig
@@ -301,3 +305,36 @@ class Traversability:
     """Per-pixel traversable-ground mask."""
     def __init__(self, config: tango.perception.PerceptionConfig, camera: tango.CameraConfig = ..., scene: object = ...) -> None: ...
     def traversable(self, observation: tango.Observation, segments: tango.perception.Segments = ..., depth: object = ...) -> npt.NDArray[Any]: ...
+
+class VladConfig:
+    """VLAD place recognition over the matcher's local descriptors."""
+    def __init__(self, **kwargs) -> None: ...
+    words: int
+    max_training_descriptors: int
+    kmeans_iterations: int
+    seed: int
+    def to_dict(self) -> dict: ...
+    @staticmethod
+    def from_dict(values: dict) -> tango.perception.VladConfig: ...
+    def to_yaml(self) -> str: ...
+    @staticmethod
+    def from_yaml(text: str) -> tango.perception.VladConfig: ...
+    def validate(self) -> None: ...
+    def __eq__(self, arg0: tango.perception.VladConfig) -> bool: ...
+
+class GlobalDescriptorConfig:
+    """ONNX global image descriptor (place recognition)."""
+    def __init__(self, **kwargs) -> None: ...
+    model: str
+    input: str
+    output: str
+    input_width: int
+    input_height: int
+    def to_dict(self) -> dict: ...
+    @staticmethod
+    def from_dict(values: dict) -> tango.perception.GlobalDescriptorConfig: ...
+    def to_yaml(self) -> str: ...
+    @staticmethod
+    def from_yaml(text: str) -> tango.perception.GlobalDescriptorConfig: ...
+    def validate(self) -> None: ...
+    def __eq__(self, arg0: tango.perception.GlobalDescriptorConfig) -> bool: ...

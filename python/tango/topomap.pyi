@@ -45,6 +45,16 @@ class LocalizerConfig:
     subsample_ref: int
     min_num_matches: int
     history_size: int
+    place_candidates: int
+    place_min_matches: int
+    filter: str
+    motion_backward_images: int
+    motion_forward_images: int
+    motion_stay: float
+    motion_backward: float
+    evidence: str
+    match_weight: float
+    uniform_mixing: float
     def to_dict(self) -> dict: ...
     @staticmethod
     def from_dict(values: dict) -> tango.topomap.LocalizerConfig: ...
