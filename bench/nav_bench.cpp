@@ -170,8 +170,8 @@ void BM_ClassicalNoGtStep(benchmark::State& state) {
   tango.bev.camera_height_m = camera.height_m;
   auto controller = std::make_unique<control::TangoController>(tango, control::controllerIntrinsics(camera, false));
   const auto makeSource = [&] {
-    return std::make_unique<topomap::TopologicalGoalSource>(map->map(), map->matcher(), map->features(), goal_node,
-                                                            config.topological, 0);
+    return std::make_unique<topomap::TopologicalGoalSource>(map->map(), map->matcher(), goal_node, config.topological,
+                                                            0, &map->localization());
   };
   auto source = makeSource();
   auto navigator = std::make_unique<nav::Navigator>(config, map, nav::NavGoal::mapNode(goal_node),

@@ -91,6 +91,11 @@ def compare_folders(a: pathlib.Path, b: pathlib.Path):
         if rel.endswith("results.jsonl"):
             if results_without_times(pa) != results_without_times(pb):
                 problems.append(f"{rel}: the runs' results differ")
+        elif rel.endswith(".mp4"):
+            # H.264 with frame threads is not byte-reproducible under a varying load; the
+            # recording's frames/*.png beside it are its content and compare exactly.
+            if pa.stat().st_size == 0 or pb.stat().st_size == 0:
+                problems.append(f"{rel}: empty video")
         elif pa.read_bytes() != pb.read_bytes():
             problems.append(f"{rel}: contents differ")
     return problems

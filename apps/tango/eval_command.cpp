@@ -32,7 +32,7 @@ struct EvalOptions {
   std::optional<int> max_steps, threads;
   std::optional<std::string> record;  // failures | ID,... | N
   std::optional<double> success_distance;
-  std::optional<std::string> perception;
+  std::optional<std::string> perception, start_image;
   std::string episode_list, shard;  // --episodes ID,...|@file; --shard I/N
   bool no_pictures = false, trajectories = false, quiet = false;
 };
@@ -42,6 +42,7 @@ void runEval(const EvalOptions& o) {
   require(o.dataset.empty() == generate, "give exactly one of --dataset DIR or --generate N / --scenes PATH...");
   std::vector<std::string> overrides;
   if (o.perception) overrides.push_back("perception_preset=" + *o.perception);
+  if (o.start_image) overrides.push_back("start_image=" + *o.start_image);
   overrides.insert(overrides.end(), o.overrides.begin(), o.overrides.end());
   eval::EvalConfig config = eval::loadEvalConfig(o.config_file, overrides);
   if (!o.controllers.empty()) config.controllers = o.controllers;
@@ -112,6 +113,8 @@ const CommandRegistrar kRegistrar("eval", [](CLI::App& app) {
   eval->add_option("--max-steps", o->max_steps, "step budget (default 500)");
   eval->add_option("--success-distance", o->success_distance, "success radius, metres (default 1.0)");
   eval->add_option("--perception", o->perception, "no-gt perception: gt | classical | dnn (default classical)");
+  eval->add_option("--start-image", o->start_image, "no-gt: known (default) | unknown start teach image")
+      ->check(CLI::IsMember({"known", "unknown"}));
   eval->add_option("--threads", o->threads, "worker threads (0 = all cores)");
   eval->add_option("--episodes", o->episode_list, "run only these episodes: ID,ID,... or @FILE (one id a line)");
   eval->add_option("--shard", o->shard, "run shard I of N (0 <= I < N; whole scenes; its own --out folder)");

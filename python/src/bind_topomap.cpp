@@ -252,7 +252,9 @@ void bindTopomap(py::module_& parent) {
              const auto& mt = segmentMatcherOf(matcher);
              require(goal_image >= 0 && goal_image < tm.imageCount(), "goal_image {}: expected 0..{}", goal_image,
                      tm.imageCount() - 1);
-             h->impl.emplace(tm, mt, extractMapFeatures(tm, mt), goal_image, config, start_image);
+             MapLocalizationData prepared = prepareLocalization(tm, mt);
+             h->impl.emplace(tm, mt, std::move(prepared.features), goal_image, config, start_image,
+                             std::move(prepared.places));
              return h;
            }),
            py::arg("map"), py::arg("matcher"), py::arg("goal_image"), py::arg("config") = LocalizerConfig{},

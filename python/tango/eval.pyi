@@ -24,6 +24,7 @@ class EvalConfig:
     record_ids: list[str]
     record_failures: bool
     trajectories: bool
+    start_image: str
     perception_preset: str
     perception: tango.perception.PerceptionConfig
     tango: tango.control.TangoControllerConfig

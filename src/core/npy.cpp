@@ -173,8 +173,10 @@ NpyHeader parseNpyHeader(const std::string& bytes, const std::string& p) {
 }
 
 cv::Mat readNpy(const std::filesystem::path& path) {
-  const std::string p = path.string();
-  const std::string bytes = readFile(path, kMaxDataFileBytes);
+  return decodeNpy(readFile(path, kMaxDataFileBytes), path.string());
+}
+
+cv::Mat decodeNpy(const std::string& bytes, const std::string& p) {
   const NpyHeader h = parseNpyHeader(bytes, p);
   require(!h.fortran_order, "'{}': Fortran-ordered npy arrays are not supported; save with np.ascontiguousarray", p);
   require(h.shape.size() == 2 || h.shape.size() == 3, "'{}': npy shape has {} dimensions: expected (H, W) or (H, W, C)",
@@ -196,6 +198,11 @@ cv::Mat readNpy(const std::filesystem::path& path) {
 
 void writeNpy(const std::filesystem::path& path, const cv::Mat& array) {
   require(!array.empty(), "cannot write empty array to '{}'", path.string());
+  writeFileAtomic(path, encodeNpy(array));
+}
+
+std::string encodeNpy(const cv::Mat& array) {
+  require(!array.empty(), "npy: cannot encode an empty array");
   const cv::Mat a = array.isContinuous() ? array : array.clone();
   std::string shape = a.channels() == 1 ? fmt::format("({}, {})", a.rows, a.cols)
                                         : fmt::format("({}, {}, {})", a.rows, a.cols, a.channels());
@@ -212,7 +219,7 @@ void writeNpy(const std::filesystem::path& path, const cv::Mat& array) {
   bytes.push_back(static_cast<char>((header.size() >> 8) & 0xff));
   bytes += header;
   bytes.append(reinterpret_cast<const char*>(a.data), a.total() * a.elemSize());
-  writeFileAtomic(path, bytes);
+  return bytes;
 }
 
 }  // namespace tango

@@ -123,9 +123,10 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
   EpisodeResult result;
   result.key = key;
   result.perception = no_gt ? config_.perception_preset : "gt";
+  result.start_image = config_.start_image;
 
   // The Navigator of this run: gt sources know the goal instance, no-gt finds it in the
-  // goal teach image (spec §9.1) and starts localising at the start pose's teach image.
+  // goal teach image (spec §9.1) 
   const nav::NavigatorConfig nav_config = navigatorConfig(config_, key, camera, no_gt);
   NavMeshOracle oracle(navmesh, goal.position);
   std::shared_ptr<const nav::NavMap> map;
@@ -134,8 +135,11 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
   const nav::NavGoal nav_goal =
       no_gt ? nav::NavGoal::imageMask(goal.image, teach_.at(goal.image).instances == static_cast<int>(goal.instance_id))
             : nav::NavGoal::instance(goal.instance_id);
+  // Known start: the start pose's teach image seeds the localiser (the reference's setup);
+  // unknown: the first step searches the whole map, as on a robot.
+  const bool known_start = config_.start_image == "known";
   nav::Navigator navigator(nav_config, map, nav_goal, context,
-                           no_gt ? std::optional<int>(goal.start_index) : std::nullopt);
+                           no_gt && known_start ? std::optional<int>(goal.start_index) : std::nullopt);
   const bool tango = nav_config.controller != nav::ControllerKind::kRoboHop;
   control::BevConfig bev = nav_config.tango.bev;  // as the controller draws it
   bev.camera_height_m = camera.height_m;

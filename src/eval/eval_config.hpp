@@ -28,6 +28,8 @@ struct EvalConfig {
   std::vector<std::string> record_ids;  // ... and for these episodes (ids)
   bool record_failures = false;     // ... and for every run that does not succeed (run again to record it)
   bool trajectories = false;        // per-step CSV of every run (trajectory_csv.hpp)
+  std::string start_image = "known";  // no-gt: known = the start pose's nearest teach image seeds the localiser
+                                      // (the reference's setup); unknown = not given (as on a real robot)
   std::string perception_preset = "classical";  // no-gt back-ends: gt | classical | dnn
   perception::PerceptionConfig perception = perception::perceptionPreset("classical");  // after the preset
   control::TangoControllerConfig tango;
@@ -53,6 +55,7 @@ struct EvalConfig {
     v("record_ids", record_ids, "record step panels and an MP4 for the runs of these episodes");
     v("record_failures", record_failures, "record step panels and an MP4 for every run that fails");
     v("trajectories", trajectories, "write each run's per-step trajectory CSV");
+    v("start_image", start_image, "no-gt start: known (teach image given to the localiser) or unknown");
     v("perception_preset", perception_preset, "no-gt perception preset: gt, classical or dnn");
     v("perception", perception, "no-gt perception back-ends (edits the preset)");
     v("tango", tango, "TANGO controller (spec §11)");

@@ -1,7 +1,6 @@
 #include "nav/nav_map.hpp"
 
 #include "core/error.hpp"
-#include "topomap/localizer.hpp"
 #include "topomap/map_io.hpp"
 
 namespace tango::nav {
@@ -20,9 +19,9 @@ std::shared_ptr<const NavMap> NavMap::load(const std::filesystem::path& dir) {
   return std::make_shared<const NavMap>(topomap::loadMap(dir));
 }
 
-const std::vector<std::shared_ptr<const perception::FrameFeatures>>& NavMap::features() const {
-  std::call_once(features_once_, [this] { features_ = topomap::extractMapFeatures(map_, *matcher_); });
-  return features_;
+const topomap::MapLocalizationData& NavMap::localization() const {
+  std::call_once(localization_once_, [this] { localization_ = topomap::prepareLocalization(map_, *matcher_); });
+  return localization_;
 }
 
 }  // namespace tango::nav

@@ -1,7 +1,8 @@
 #pragma once
 // The map side of navigation, held once per map: the loaded TopoMap, the matcher of the
-// back-end that built it, and the map images' features for that matcher (extracted on
-// first use, then reused by every goal, reset and episode). Shared (read-only) by any
+// back-end that built it, and what localisation precomputes for that matcher (the map
+// images' features and the place-recognition index; made on first use, then reused by
+// every goal, reset and episode). Shared (read-only) by any
 // number of Navigators; thread-safe.
 #include <filesystem>
 #include <memory>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "perception/segment_matcher.hpp"
+#include "topomap/localizer.hpp"
 #include "topomap/topo_map.hpp"
 
 namespace tango::nav {
@@ -25,14 +27,17 @@ class NavMap {
 
   const topomap::TopoMap& map() const { return map_; }
   const perception::SegmentMatcher& matcher() const { return *matcher_; }
-  // extractMapFeatures(map, matcher), computed once.
-  const std::vector<std::shared_ptr<const perception::FrameFeatures>>& features() const;
+  // prepareLocalization(map, matcher), computed once.
+  const topomap::MapLocalizationData& localization() const;
+  const std::vector<std::shared_ptr<const perception::FrameFeatures>>& features() const {
+    return localization().features;
+  }
 
  private:
   topomap::TopoMap map_;
   std::unique_ptr<perception::SegmentMatcher> matcher_;
-  mutable std::once_flag features_once_;
-  mutable std::vector<std::shared_ptr<const perception::FrameFeatures>> features_;
+  mutable std::once_flag localization_once_;
+  mutable topomap::MapLocalizationData localization_;
 };
 
 }  // namespace tango::nav

@@ -18,7 +18,7 @@ class TopologicalSource final : public GoalSource {
   bool pairsSteer() const override { return true; }
 
   void reset(std::optional<int> start_image) override {
-    source_.emplace(map_->map(), map_->matcher(), map_->features(), goal_node_, config_, start_image);
+    source_.emplace(map_->map(), map_->matcher(), goal_node_, config_, start_image, &map_->localization());
   }
 
   GoalStep step(const GoalFrame& frame) override {

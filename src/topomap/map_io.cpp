@@ -15,6 +15,7 @@
 #include "core/hash.hpp"
 #include "core/image_io.hpp"
 #include "core/json_reader.hpp"
+#include "topomap/map_places_io.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -122,8 +123,9 @@ void saveMap(const TopoMap& map, const fs::path& dir) {
                {"image_count", map.imageCount()},
                {"node_count", map.graph.nodeCount()},
                {"edge_count", map.graph.edges().size()},
-               {"has_images", !map.images.empty()},
-               {"files", std::move(files)}};
+               {"has_images", !map.images.empty()}};
+  meta["places"] = savePlaces(map.places, put);
+  meta["files"] = std::move(files);
   meta["goal_instance_id"] = map.meta.goal_instance_id ? json(*map.meta.goal_instance_id) : json(nullptr);
   meta["goal_node"] = map.meta.goal_node ? json(*map.meta.goal_node) : json(nullptr);
   writeFileAtomic(out.path() / "map.json", meta.dump(2));
@@ -242,10 +244,16 @@ TopoMap loadMapUnchecked(const fs::path& dir) {
           "map.json has no magic '{}': not a tango map", kMapMagic);
   const JsonReader r{"map.json"};
   const int version = r.integer(meta, "version", "version");
-  require(version == kMapVersion, "map version {}: this tango reads version {}", version, kMapVersion);
+  require(version == 1 || version == kMapVersion, "map version {}: this tango reads versions 1 and {}", version,
+          kMapVersion);
   TopoMap map;
   r.config(meta, "camera", "camera", map.meta.camera, /*complete=*/true);
   r.config(meta, "perception", "perception", map.meta.perception);
+  // Version 1 predates perception.place: its classical and dnn maps get vlad, as those presets now do.
+  if (version == 1 && !meta.at("perception").contains("place") && map.meta.perception.matcher != "gt") {
+    map.meta.perception.place = "vlad";
+    map.meta.perception.validate();
+  }
   map.meta.window = r.integerIn(meta, "window", "window", 1, 1000);
   map.meta.source = r.string(meta, "source", "source");
   if (!r.at(meta, "goal_instance_id", "goal_instance_id").is_null())
@@ -271,6 +279,11 @@ TopoMap loadMapUnchecked(const fs::path& dir) {
           node_count);
   require(map.graph.edges().size() == edge_count, "graph.json has {} distinct edges, map.json says {}",
           map.graph.edges().size(), edge_count);
+  // Version 1 has no place descriptors: the localiser computes them from the map images.
+  if (version >= 2)
+    map.places = loadPlaces(
+        r.at(meta, "places", "places"), [&](const std::string& rel) { return readListed(r, dir, files, rel); },
+        image_count);
   map.validate();
   return map;
 }

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/output_dir.hpp"
 #include "eval/evaluation.hpp"
 #include "eval/results_store.hpp"
 #include "sim/dataset_maker.hpp"
@@ -27,6 +28,7 @@ TEST(ErrorRetry, ErrorRowsAreRunAgainOnResume) {
   // robohop line says error.
   fs::create_directories(dir / "cut");
   fs::copy_file(dir / "full/config.yaml", dir / "cut/config.yaml");
+  fs::copy_file(dir / "full" / kOutputMarker, dir / "cut" / kOutputMarker);  // tango's own results folder
   std::string text;
   for (auto r : readResults(dir / "full/results.jsonl")) {
     if (r.key.controller == "robohop") {

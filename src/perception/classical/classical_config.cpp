@@ -35,6 +35,8 @@ void FeatureMatcherConfig::validate() const {
           "{}.sift_contrast_threshold = {}: expected in (0, 1)", s, sift_contrast_threshold);
   require(orb_fast_threshold >= 1 && orb_fast_threshold <= 255, "{}.orb_fast_threshold = {}: expected in [1, 255]", s,
           orb_fast_threshold);
+  require(orb_patch_size >= 7 && orb_patch_size <= 63, "{}.orb_patch_size = {}: expected in [7, 63]", s,
+          orb_patch_size);
   require(finite(ratio) && ratio > 0.0 && ratio <= 1.0, "{}.ratio = {}: expected in (0, 1]", s, ratio);
   require(finite(ransac_threshold_px) && ransac_threshold_px > 0.0, "{}.ransac_threshold_px = {}: expected > 0", s,
           ransac_threshold_px);
@@ -64,10 +66,20 @@ void GeometricTraversabilityConfig::validate() const {
           "{}.segment_mixed_band = {}: expected in [0, 0.5]", s, segment_mixed_band);
 }
 
+void VladConfig::validate() const {
+  const char* s = "classical.vlad";
+  require(words >= 1 && words <= 1024, "{}.words = {}: expected in [1, 1024]", s, words);
+  require(max_training_descriptors >= words && max_training_descriptors <= 10'000'000,
+          "{}.max_training_descriptors = {}: expected in [words ({}), 10000000]", s, max_training_descriptors, words);
+  require(kmeans_iterations >= 1 && kmeans_iterations <= 1000, "{}.kmeans_iterations = {}: expected in [1, 1000]", s,
+          kmeans_iterations);
+}
+
 void ClassicalConfig::validate() const {
   segmenter.validate();
   matcher.validate();
   traversability.validate();
+  vlad.validate();
 }
 
 }  // namespace tango::perception

@@ -1,6 +1,7 @@
 #pragma once
 // Settings of the classical perception back-ends: they need no learned weights
-// (Felzenszwalb graph segmentation, SIFT/ORB matching, ground-plane traversability).
+// (Felzenszwalb graph segmentation, SIFT/ORB matching, ground-plane traversability,
+// VLAD place recognition).
 #include <cstdint>
 #include <string>
 
@@ -32,6 +33,7 @@ struct FeatureMatcherConfig {
   int max_keypoints = 1000;       // strongest keypoints kept per frame
   double sift_contrast_threshold = 0.01;  // SIFT DoG contrast threshold (OpenCV default 0.04: too few at 320×240)
   int orb_fast_threshold = 10;    // ORB FAST threshold, grey levels (OpenCV default 20)
+  int orb_patch_size = 31;        // ORB descriptor patch and border margin, pixels (OpenCV default 31)
   double ratio = 0.8;             // Lowe ratio: best / second-best descriptor distance below this
   double ransac_threshold_px = 2.0;  // epipolar distance of a fundamental-matrix inlier, pixels
   double ransac_confidence = 0.999;  // RANSAC confidence
@@ -45,12 +47,29 @@ struct FeatureMatcherConfig {
     v("max_keypoints", max_keypoints, "strongest keypoints kept per frame");
     v("sift_contrast_threshold", sift_contrast_threshold, "SIFT DoG contrast threshold");
     v("orb_fast_threshold", orb_fast_threshold, "ORB FAST corner threshold, grey levels");
+    v("orb_patch_size", orb_patch_size, "ORB descriptor patch size = border without keypoints, pixels");
     v("ratio", ratio, "Lowe ratio test threshold");
     v("ransac_threshold_px", ransac_threshold_px, "fundamental-matrix RANSAC inlier distance, pixels");
     v("ransac_confidence", ransac_confidence, "RANSAC confidence");
     v("min_inliers", min_inliers, "fewer geometric inliers: no correspondences");
     v("min_inlier_ratio", min_inlier_ratio, "smallest inlier fraction of the mutual matches");
     v("min_votes", min_votes, "shared inlier matches a segment match needs");
+  }
+};
+
+// Place recognition by VLAD over the matcher's local descriptors (vlad.hpp).
+struct VladConfig {
+  int words = 32;                         // vocabulary size (k-means clusters); the descriptor has words·D floats
+  int max_training_descriptors = 20000;   // local descriptors of the map images the k-means sees (evenly taken)
+  int kmeans_iterations = 10;             // Lloyd iterations after k-means++ seeding
+  std::uint64_t seed = 1;                 // k-means++ seeding (the vocabulary is deterministic)
+  void validate() const;
+  template <class V>
+  void visit(V&& v) {
+    v("words", words, "vocabulary size (k-means clusters)");
+    v("max_training_descriptors", max_training_descriptors, "local descriptors the vocabulary is trained on");
+    v("kmeans_iterations", kmeans_iterations, "k-means iterations");
+    v("seed", seed, "k-means++ seed");
   }
 };
 
@@ -86,12 +105,14 @@ struct ClassicalConfig {
   GraphSegmenterConfig segmenter;
   FeatureMatcherConfig matcher;
   GeometricTraversabilityConfig traversability;
+  VladConfig vlad;
   void validate() const;
   template <class V>
   void visit(V&& v) {
     v("segmenter", segmenter, "graph-based segmentation");
     v("matcher", matcher, "keypoint matching and segment voting");
     v("traversability", traversability, "ground plane from depth and camera height");
+    v("vlad", vlad, "VLAD place recognition over the matcher's local descriptors");
   }
 };
 
