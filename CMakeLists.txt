@@ -34,6 +34,7 @@ include(cmake/Recast.cmake)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-restrict)
 
 include(cmake/TangoStage.cmake)
+include(cmake/TangoVersion.cmake)
 add_subdirectory(src)
 add_subdirectory(apps/tango)
 

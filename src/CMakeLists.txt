@@ -3,6 +3,7 @@ tango_add_stage(core
   DEPS ${OpenCV_LIBS} Eigen3::Eigen fmt::fmt spdlog::spdlog
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
 target_include_directories(tango_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+tango_add_version_source(tango_core)
 tango_add_stage(sim
   DEPS tango::core TBB::tbb
   PRIVATE_DEPS recast::recast assimp::assimp nlohmann_json::nlohmann_json yaml-cpp PkgConfig::LIBZIP ZLIB::ZLIB)
