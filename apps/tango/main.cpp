@@ -8,6 +8,7 @@
 
 #include "command_registry.hpp"
 #include "core/error.hpp"
+#include "core/version.hpp"
 
 namespace tango::app {
 namespace {
@@ -30,7 +31,7 @@ void setupAllCommands(CLI::App& app) {
 int main(int argc, char** argv) {
   CLI::App app{"tango: object-level topometric visual navigation (TANGO, ICRA 2025)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "tango 0.1.0");
+  app.set_version_flag("--version", fmt::format("tango {} (commit {})", tango::core::version(), tango::core::gitCommit()));
   bool verbose = false;
   app.add_flag("-v,--verbose", verbose, "debug logging");
   app.parse_complete_callback([&] { spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info); });

@@ -12,6 +12,7 @@ import sys as _sys
 from . import _tango
 from ._tango import *  # noqa: F401,F403
 from ._tango import Error, control, perception, sim, topomap
+from ._tango import __git_commit__, __version__  # "0.1.0+<commit>", the commit alone
 from ._tango import eval  # noqa: A004 (the stage's name)
 
 # Make `import tango.sim` / `from tango.control import ...` work for the extension submodules.

@@ -149,3 +149,13 @@ def test_nested_configs_are_references_and_nested_dicts():
         nested.from_dict({"camera": {"hfov_deg": 0.0}})
     with pytest.raises(tango.Error, match="testing.steps"):
         nested(steps=0)
+
+
+def test_version_is_the_cli_version_and_commit(tango_exe):
+    import re
+    import subprocess
+    assert re.fullmatch(r"[0-9]+\.[0-9]+\.[0-9]+\+([0-9a-f]{4,40}|unknown)", tango.__version__)
+    assert tango.__version__.endswith("+" + tango.__git_commit__)
+    cli = subprocess.run([tango_exe, "--version"], capture_output=True, text=True, check=True).stdout.strip()
+    version, commit = tango.__version__.split("+")
+    assert cli == f"tango {version} (commit {commit})"
