@@ -1,19 +1,62 @@
 # One static library per stage folder (src/<stage>/**.cpp), so adding a source file
-# never means editing a list. Public headers are included as "<stage>/<file>.hpp".
+# never means editing a list. Public headers are included as "<stage>/<file>.hpp"; installed
+# they are include/tango/<stage>/<file>.hpp (cmake/TangoInstall.cmake).
+#
+# Each stage records the stages and the outside packages it links (global properties
+# TANGO_STAGES, TANGO_STAGE_DEPS_<stage>, TANGO_STAGE_PACKAGES_<stage>), so the installed
+# tangoConfig.cmake finds, per requested component, exactly what that stage needs.
 function(tango_add_stage name)
   cmake_parse_arguments(ARG "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  set(target tango_${name})
   if(NOT sources)  # a stage that has only headers so far
-    add_library(tango_${name} INTERFACE)
-    target_include_directories(tango_${name} INTERFACE ${PROJECT_SOURCE_DIR}/src)
-    target_link_libraries(tango_${name} INTERFACE ${ARG_DEPS})
+    add_library(${target} INTERFACE)
+    set(scope INTERFACE)
+    target_link_libraries(${target} INTERFACE ${ARG_DEPS})
   else()
-    add_library(tango_${name} STATIC ${sources})
-    target_include_directories(tango_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
-    target_link_libraries(tango_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
-    set_target_properties(tango_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    add_library(${target} STATIC ${sources})
+    set(scope PUBLIC)
+    target_link_libraries(${target} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+    set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   endif()
-  add_library(tango::${name} ALIAS tango_${name})
+  # include/tango for the stages' own "core/..." includes, include for <tango/core/...>.
+  target_include_directories(${target} ${scope} $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/tango> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(${target} ${scope} cxx_std_20)
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  add_library(tango::${name} ALIAS ${target})
+
+  set(stages)
+  set(packages)
+  foreach(dep ${ARG_DEPS} ${ARG_PRIVATE_DEPS})
+    if(dep MATCHES "^tango::(.+)$")
+      list(APPEND stages ${CMAKE_MATCH_1})
+    else()
+      tango_package_of(${dep} package)
+      list(APPEND packages ${package})
+    endif()
+  endforeach()
+  list(REMOVE_DUPLICATES packages)
+  set_property(GLOBAL APPEND PROPERTY TANGO_STAGES ${name})
+  set_property(GLOBAL PROPERTY TANGO_STAGE_DEPS_${name} ${stages})
+  set_property(GLOBAL PROPERTY TANGO_STAGE_PACKAGES_${name} ${packages})
+  if(TANGO_INSTALL)
+    tango_install_stage(${name})
+  endif()
+endfunction()
+
+# The package that defines link target `dep`, as tangoConfig.cmake finds it again:
+# opencv_core -> OpenCV, Eigen3::Eigen -> Eigen3, PkgConfig::LIBZIP -> libzip, yaml-cpp -> yaml-cpp.
+function(tango_package_of dep out)
+  if(dep MATCHES "^opencv_")
+    set(${out} OpenCV PARENT_SCOPE)
+  elseif(dep STREQUAL "PkgConfig::LIBZIP")
+    set(${out} libzip PARENT_SCOPE)
+  elseif(dep MATCHES "^([^:]+)::")
+    set(${out} ${CMAKE_MATCH_1} PARENT_SCOPE)
+  else()
+    set(${out} ${dep} PARENT_SCOPE)
+  endif()
 endfunction()
 
 # One GoogleTest executable per stage folder (tests/<stage>/*_test.cpp).

@@ -1,9 +1,17 @@
 # The pybind11 module `tango._tango` plus the pure-Python package around it. The build
 # tree is importable: PYTHONPATH=<build>/python python3 -c "import tango".
 #
-# Always the Debian interpreter (numpy, pytest and pybind11 are Debian packages), never a
-# pyenv/virtualenv python3 that happens to be first on PATH.
-set(TANGO_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter the module is built for")
+# The interpreter: by default the Debian one (numpy, pytest and pybind11 are Debian packages),
+# never a pyenv/virtualenv python3 that happens to be first on PATH. Another one:
+#   cmake -S . -B build-py312 -DTANGO_PYTHON_EXECUTABLE=/path/to/python3.12
+# (-DPython3_EXECUTABLE=... on the first configure does the same); it needs its headers
+# (Debian: python3.X-dev) and, to run, numpy.
+if(DEFINED Python3_EXECUTABLE)
+  set(default_python ${Python3_EXECUTABLE})
+else()
+  set(default_python /usr/bin/python3)
+endif()
+set(TANGO_PYTHON_EXECUTABLE ${default_python} CACHE FILEPATH "Python interpreter the module is built for")
 set(Python3_EXECUTABLE ${TANGO_PYTHON_EXECUTABLE} CACHE FILEPATH "" FORCE)
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.10 CONFIG REQUIRED)
@@ -36,8 +44,10 @@ else()
   set(default_site lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages)
 endif()
 set(TANGO_PYTHON_INSTALL_DIR ${default_site} CACHE STRING "site-packages folder, relative to the install prefix")
-install(TARGETS _tango LIBRARY DESTINATION ${TANGO_PYTHON_INSTALL_DIR}/tango)
-install(FILES ${package_files} DESTINATION ${TANGO_PYTHON_INSTALL_DIR}/tango)
+if(TANGO_INSTALL)
+  install(TARGETS _tango LIBRARY DESTINATION ${TANGO_PYTHON_INSTALL_DIR}/tango COMPONENT python)
+  install(FILES ${package_files} DESTINATION ${TANGO_PYTHON_INSTALL_DIR}/tango COMPONENT python)
+endif()
 
 if(TANGO_BUILD_TESTS)
   add_test(NAME python_tests

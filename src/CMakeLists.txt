@@ -1,8 +1,9 @@
 # Dependencies point downward only: eval → control/topomap/perception → sim/core.
+# nlohmann_json is public: core/config.hpp and the sim/eval file formats include it.
 tango_add_stage(core
-  DEPS ${OpenCV_LIBS} Eigen3::Eigen fmt::fmt spdlog::spdlog
-  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
-target_include_directories(tango_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+  DEPS ${OpenCV_LIBS} Eigen3::Eigen fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json
+  PRIVATE_DEPS yaml-cpp)
+target_include_directories(tango_core SYSTEM PUBLIC $<BUILD_INTERFACE:${OpenCV_INCLUDE_DIRS}>)
 tango_add_version_source(tango_core)
 tango_add_stage(sim
   DEPS tango::core TBB::tbb

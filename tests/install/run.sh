@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# The install test: installs the built tree into a fresh prefix and uses it as a user
+# would. Usage: tests/install/run.sh <tango build dir> [work dir]
+#  1. cmake --install into <work>/prefix (the whole tree, listed);
+#  2. the consumer project (tests/install) with find_package(tango COMPONENTS control),
+#     configured with assimp and TBB hidden, built and run;
+#  3. the same program built from pkg-config's flags alone, and run;
+#  4. the installed CLI and Python package print their version;
+#  5. a parent project add_subdirectory()s the source tree (configure only).
+set -euo pipefail
+build=$(cd "$1" && pwd)
+source_dir=$(cd "$(dirname "$0")/../.." && pwd)
+work=${2:-$(mktemp -d)}
+rm -rf "$work"/prefix "$work"/consumer "$work"/parent
+mkdir -p "$work"
+prefix=$work/prefix
+step() { printf '== %s (%ds)\n' "$1" "$SECONDS"; }
+
+step "install into $prefix"
+cmake --install "$build" --prefix "$prefix" > "$work"/install.log
+(cd "$prefix" && find . -maxdepth 3 -not -path './include/tango/*/*' | sort | sed 's|^\./||')
+
+step "consumer: find_package(tango REQUIRED COMPONENTS control)"
+cmake -S "$source_dir"/tests/install -B "$work"/consumer -DCMAKE_PREFIX_PATH="$prefix" \
+  --no-warn-unused-cli -DCMAKE_BUILD_TYPE=Release -DCMAKE_DISABLE_FIND_PACKAGE_assimp=ON -DCMAKE_DISABLE_FIND_PACKAGE_TBB=ON \
+  > "$work"/consumer.log
+cmake --build "$work"/consumer >> "$work"/consumer.log
+"$work"/consumer/consumer
+
+step "consumer from pkg-config"
+flags=$(PKG_CONFIG_PATH="$prefix"/lib/pkgconfig pkg-config --cflags --libs tango)
+# -w: OpenCV 4.6's headers warn under C++20 (CMake consumers get them as system headers).
+c++ -std=c++20 -O1 -w "$source_dir"/tests/install/main.cpp -o "$work"/consumer_pc $flags
+"$work"/consumer_pc
+
+step "installed CLI and Python package"
+"$prefix"/bin/tango --version
+site=$(echo "$prefix"/lib/python3*/dist-packages)
+if [ -d "$site" ]; then  # not in a -DTANGO_BUILD_PYTHON=OFF build
+  PYTHONPATH=$site /usr/bin/python3 -c 'import tango; print("python tango", tango.__version__, tango.__file__)'
+fi
+
+step "add_subdirectory from a parent project (configure)"
+cmake -S "$source_dir"/tests/install/subdirectory -B "$work"/parent -DTANGO_SOURCE_DIR="$source_dir" \
+  > "$work"/parent.log
+step "install test passed"
