@@ -1,13 +1,13 @@
 // `tango`: thin CLI over the library. Every failure on bad input is one line on stderr
 // and a non-zero exit.
-#include <spdlog/spdlog.h>
-
 #include <cstdio>
 #include <map>
 #include <opencv2/core.hpp>
 
+#include "cli_suggest.hpp"
 #include "command_registry.hpp"
 #include "core/error.hpp"
+#include "core/logging.hpp"
 #include "core/version.hpp"
 
 namespace tango::app {
@@ -33,13 +33,22 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", fmt::format("tango {} (commit {})", tango::core::version(), tango::core::gitCommit()));
   bool verbose = false;
-  app.add_flag("-v,--verbose", verbose, "debug logging");
-  app.parse_complete_callback([&] { spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info); });
+  app.add_flag("-v,--verbose", verbose, "debug logging (anywhere on the line: `tango map build -v ...`)");
+  app.fallthrough();  // subcommands (made after this) take the top-level options too
+  app.parse_complete_callback([&] { tango::core::configureLogging(verbose); });
   tango::app::setupAllCommands(app);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "tango: error: %s\n",
+                 tango::app::describeParseError(app, e, std::vector<std::string>(argv + 1, argv + argc)).c_str());
+    return e.get_exit_code();
   } catch (const tango::Error& e) {
     std::fprintf(stderr, "tango: error: %s\n", e.what());
     return 1;

@@ -4,6 +4,7 @@
 
 #include "bindings.hpp"
 #include "core/error.hpp"
+#include "core/logging.hpp"
 #include "core/version.hpp"
 
 PYBIND11_MODULE(_tango, m) {
@@ -13,6 +14,7 @@ PYBIND11_MODULE(_tango, m) {
   // PEP 440 local version: "0.1.0+<commit>" (the commit CMake configured from).
   m.attr("__version__") = fmt::format("{}+{}", tango::core::version(), tango::core::gitCommit());
   m.attr("__git_commit__") = std::string(tango::core::gitCommit());
+  tango::core::configureLogging(false);  // the CLI's log style: "tango: warning: ..." on stderr
   tango::py_bind::bindCore(m);
   tango::py_bind::bindSim(m);
   tango::py_bind::bindPerception(m);

@@ -1,5 +1,6 @@
 #include "core/config.hpp"
 
+#include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/suggest.hpp"
 
 namespace tango {
 
@@ -77,9 +79,10 @@ void applyNode(const FieldList& fields, const YAML::Node& node, const std::strin
     const std::string full = joinKey(prefix, key);
     const FieldList::Entry* entry = fields.find(key);
     if (entry == nullptr) {
-      std::string known;
-      for (const auto& e : fields.entries) known += (known.empty() ? "" : ", ") + e.key;
-      fail("{}: unknown key '{}' (known keys here: {})", origin, full, known);
+      std::vector<std::string> keys;
+      for (const auto& e : fields.entries) keys.push_back(e.key);
+      fail("{}: unknown key '{}'{} (known keys here: {})", origin, full, core::didYouMean(key, keys),
+           fmt::join(keys, ", "));
     }
     if (entry->child)
       applyNode(*entry->child, kv.second, full, origin);

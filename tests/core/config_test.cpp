@@ -58,6 +58,7 @@ TEST(Config, UnknownKeyIsErrorNamingIt) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("inner.gian"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("cfg.yaml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("did you mean 'gain'?"), std::string::npos) << e.what();
   }
 }
 
