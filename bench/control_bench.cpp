@@ -1,4 +1,4 @@
-// Controller step at 320x240 and each of its stages (spec §11), one thread. The scene is
+// Controller step at 320x240 and each of its stages (docs/reference.md §11), one thread. The scene is
 // the synthetic one of the tests (floor, obstacle ahead-left, goal post), so the planner
 // does real work. The reference Python controller takes about 165 ms per step on this
 // kind of machine; the goal here is <= 0.3 ms.

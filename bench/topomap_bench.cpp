@@ -1,5 +1,5 @@
 // Topological map hot paths on a generated 140-image teach run at 320×240 (the longest
-// teach run of the reference's episode set, spec §2.2): map build per image with gt
+// teach run of the reference's episode set, docs/reference.md §2.2): map build per image with gt
 // perception, the per-step goal (localise + plan lookup + goal mask) with perception
 // excluded and included, the ground-truth goal sources, and the map's memory.
 #include <benchmark/benchmark.h>

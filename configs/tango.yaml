@@ -1,5 +1,5 @@
 # The paper's evaluation (TANGO, ICRA 2025, Tables I and III): the reference's
-# tango.yaml settings in tango's keys (spec §16). Every other key keeps its default;
+# tango.yaml settings in tango's keys (docs/reference.md §16). Every other key keeps its default;
 # `tango config show --config configs/tango.yaml` prints the full resolved settings.
 #   tango eval --dataset DIR --config configs/tango.yaml --out results
 controllers: [robohop, tango, tango-noswitch]
@@ -10,7 +10,7 @@ max_steps: 500              # Table III uses 250: --max-steps 250 --difficulty h
 success_distance_m: 1.0     # geodesic to the last teach pose
 perception_preset: classical  # no-gt without weights; `dnn` with ONNX models (docs/models.md)
 
-tango:                      # spec §11
+tango:                      # docs/reference.md §11
   bev:
     cell_size_m: 0.125
     erosion_cells: 2
@@ -22,17 +22,17 @@ tango:                      # spec §11
   kd: 0.0
   min_free_cells: 10
   auto_switch: true
-  fallback:                 # spec §11.8: gain 1, tau 10, 0.01 m per step
+  fallback:                 # docs/reference.md §11.8: gain 1, tau 10, 0.01 m per step
     gain: 1.0
     tau: 10.0
     v_m: 0.01
-robohop:                    # spec §12: the evaluation's gain 1, tau 5
+robohop:                    # docs/reference.md §12: the evaluation's gain 1, tau 5
   gain: 1.0
   tau: 5.0
   v_m: 0.05
 map:
-  window: 3                 # spec §7.4
-topological:                # spec §8-9
+  window: 3                 # docs/reference.md §7.4
+topological:                # docs/reference.md §8-9
   localizer:
     loc_radius: 4
     reloc_rad_add: 2
@@ -40,6 +40,6 @@ topological:                # spec §8-9
     history_size: 8
   planner:
     use_goal_nbrs: true
-gt_metric:                  # spec §10.1
+gt_metric:                  # docs/reference.md §10.1
   samples_per_instance: 20
   min_area_fraction: 0.001

@@ -12,3 +12,7 @@ if(TANGO_INSTALL)
     COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_test)
   set_tests_properties(install_consumer PROPERTIES TIMEOUT 300)
 endif()
+
+# The docs stand alone: no tracked file cites a file outside the repository, and every
+# docs/reference.md / docs/models_opencv.md section cited exists (tests/docs/check_citations.py).
+add_test(NAME docs_citations COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/docs/check_citations.py ${PROJECT_SOURCE_DIR})

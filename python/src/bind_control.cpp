@@ -64,14 +64,14 @@ py::object jsonToPython(const std::string& text) { return py::module_::import("j
 }  // namespace
 
 void bindControl(py::module_& parent) {
-  py::module_ m = parent.def_submodule("control", "TANGO BEV planner and RoboHop segment servoing (spec §11, §12).");
+  py::module_ m = parent.def_submodule("control", "TANGO BEV planner and RoboHop segment servoing (docs/reference.md §11, §12).");
 
   bindConfig<BevConfig>(m, "BevConfig", "Bird's-eye-view grid and cost map of the TANGO controller.")
       .def_property_readonly("rows", &BevConfig::rows)
       .def_property_readonly("cols", &BevConfig::cols);
   bindConfig<RoboHopConfig>(m, "RoboHopConfig", "RoboHop segment servoing (paper Eq. 1).");
   bindConfig<TangoControllerConfig>(m, "TangoControllerConfig", "The TANGO local controller.");
-  m.def("tango_fallback_preset", &tangoFallbackPreset, "The RoboHop settings of the TANGO fallback (spec §11.8).");
+  m.def("tango_fallback_preset", &tangoFallbackPreset, "The RoboHop settings of the TANGO fallback (docs/reference.md §11.8).");
 
   py::enum_<ActingController>(m, "ActingController")
       .value("TANGO", ActingController::kTango)
@@ -170,7 +170,7 @@ void bindControl(py::module_& parent) {
       "float32 path-length costs (>= 99 unknown); optional RoboHop segments: (N, 3) (cost, x, y) array or list of "
       "SegmentCost; optional instances: (H, W) int32. Arrays are used in place when C-contiguous. Raises "
       "tango.Error on wrong shapes, dtypes or values.";
-  py::class_<TangoController>(m, "TangoController", "The TANGO local controller (spec §11); one per episode.")
+  py::class_<TangoController>(m, "TangoController", "The TANGO local controller (docs/reference.md §11); one per episode.")
       .def(py::init<TangoControllerConfig, const Intrinsics&>(), py::arg("config"), py::arg("intrinsics"))
       .def(py::init([](const TangoControllerConfig& config, const CameraConfig& camera) {
              return TangoController(config, controllerIntrinsics(camera, config.reference_compat));
@@ -203,7 +203,7 @@ void bindControl(py::module_& parent) {
       .def_property_readonly("config", &TangoController::config)
       .def_property_readonly("intrinsics", &TangoController::intrinsics);
 
-  py::class_<RoboHopController>(m, "RoboHopController", "RoboHop segment servoing as a controller (spec §12).")
+  py::class_<RoboHopController>(m, "RoboHopController", "RoboHop segment servoing as a controller (docs/reference.md §12).")
       .def(py::init<RoboHopConfig, bool>(), py::arg("config") = RoboHopConfig{}, py::arg("reference_compat") = false)
       .def(
           "step",
@@ -222,7 +222,7 @@ void bindControl(py::module_& parent) {
         py::object k1, k2;
         return segmentsFromInstances(matFromArray(instances, "instances", &k1), matFromArray(goal_mask, "goal_mask", &k2));
       },
-      py::arg("instances"), py::arg("goal_mask"), "One SegmentCost per instance id (spec §12 item 1).");
+      py::arg("instances"), py::arg("goal_mask"), "One SegmentCost per instance id (docs/reference.md §12.1).");
   m.def(
       "segments_from_goal_mask",
       [](const py::array& goal_mask) {

@@ -23,9 +23,9 @@ struct NestedConfigForTests {
   int steps = 500;
   std::vector<std::string> labels{"floor", "rug"};
   CameraConfig camera;
-  void validate() const {
-    require(steps > 0, "testing.steps = {}: expected > 0", steps);
-    camera.validate();
+  void validate(const ConfigKey& key = {}) const {
+    require(steps > 0, "{} = {}: expected > 0", key("steps"), steps);
+    camera.validate(key / "camera");
   }
   template <class V>
   void visit(V&& v) {

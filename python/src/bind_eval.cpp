@@ -91,7 +91,7 @@ void bindEval(py::module_& parent) {
       .def_property_readonly("success", &EpisodeResult::success)
       .def("to_dict", [](const EpisodeResult& r) { return jsonToPython(toJson(r)); }, "The results.jsonl line.");
 
-  py::class_<Runner>(m, "EpisodeRunner", "Runs one episode's runs in its world (spec §1 per-step loop).")
+  py::class_<Runner>(m, "EpisodeRunner", "Runs one episode's runs in its world (docs/reference.md §1 per-step loop).")
       .def(py::init([](std::shared_ptr<World> world, sim::Episode episode, std::vector<Observation> teach,
                        EvalConfig config) {
              config.validate();

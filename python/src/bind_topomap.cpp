@@ -37,11 +37,11 @@ struct Holder {
 void bindTopomap(py::module_& parent) {
   py::module_ m = parent.def_submodule("topomap", "Object-level topological map, planning, localisation, goal masks.");
 
-  bindConfig<MapBuildConfig>(m, "MapBuildConfig", "Map building from a teach run (spec §7).");
-  bindConfig<PlannerConfig>(m, "PlannerConfig", "Goal target set (spec §9.2).");
-  bindConfig<LocalizerConfig>(m, "LocalizerConfig", "Localisation window and history (spec §8).");
+  bindConfig<MapBuildConfig>(m, "MapBuildConfig", "Map building from a teach run (docs/reference.md §7).");
+  bindConfig<PlannerConfig>(m, "PlannerConfig", "Goal target set (docs/reference.md §9.2).");
+  bindConfig<LocalizerConfig>(m, "LocalizerConfig", "Localisation window and history (docs/reference.md §8).");
   bindConfig<TopologicalGoalConfig>(m, "TopologicalGoalConfig", "Localiser + planner of the no-gt goal source.");
-  bindConfig<GtMetricConfig>(m, "GtMetricConfig", "gt-metric goal masks (spec §10.1).");
+  bindConfig<GtMetricConfig>(m, "GtMetricConfig", "gt-metric goal masks (docs/reference.md §10.1).");
   m.attr("UNKNOWN_COST") = kUnknownCost;
   m.attr("UNMATCHED_COST") = kUnmatchedCost;
   m.attr("UNREACHABLE") = kUnreachable;
@@ -119,7 +119,7 @@ void bindTopomap(py::module_& parent) {
         return buildMap(teach, seg, match, config, meta);
       },
       py::arg("teach"), py::arg("segmenter"), py::arg("matcher"), py::arg("config") = MapBuildConfig{},
-      py::arg("meta") = MapMetadata{}, "Map of teach observations with perception back-ends (spec §7).");
+      py::arg("meta") = MapMetadata{}, "Map of teach observations with perception back-ends (docs/reference.md §7).");
   m.def(
       "build_map_from_segments",
       [](const std::vector<py::array>& images, const std::vector<perception::Segments>& segments,
@@ -231,7 +231,7 @@ void bindTopomap(py::module_& parent) {
       .def_property_readonly("lost", &LocalizeResult::lost);
 
   using LocalizerHolder = Holder<Localizer>;
-  py::class_<LocalizerHolder>(m, "Localizer", "Localisation of a view against the map (spec §8).")
+  py::class_<LocalizerHolder>(m, "Localizer", "Localisation of a view against the map (docs/reference.md §8).")
       .def(py::init([](py::object map, py::object matcher, int goal_image, const LocalizerConfig& config,
                        std::optional<int> start_image) {
              auto h = std::make_unique<LocalizerHolder>();
@@ -252,7 +252,7 @@ void bindTopomap(py::module_& parent) {
       .def_property_readonly("estimate", [](const LocalizerHolder& h) { return h.impl->estimate(); });
 
   using SourceHolder = Holder<TopologicalGoalSource>;
-  py::class_<SourceHolder>(m, "TopologicalGoalSource", "Per-step goal masks of the no-gt flow (spec §10.3).")
+  py::class_<SourceHolder>(m, "TopologicalGoalSource", "Per-step goal masks of the no-gt flow (docs/reference.md §10.3).")
       .def(py::init([](py::object map, py::object matcher, int goal_node, const TopologicalGoalConfig& config,
                        std::optional<int> start_image) {
              auto h = std::make_unique<SourceHolder>();
@@ -272,7 +272,7 @@ void bindTopomap(py::module_& parent) {
       .def_property_readonly("last_localization", [](const SourceHolder& h) { return h.impl->lastLocalization(); })
       .def_property_readonly("planner", [](const SourceHolder& h) { return h.impl->planner(); });
 
-  py::class_<GtTopologicalGoal>(m, "GtTopologicalGoal", "gt-topological goal source (spec §10.2).")
+  py::class_<GtTopologicalGoal>(m, "GtTopologicalGoal", "gt-topological goal source (docs/reference.md §10.2).")
       .def(py::init<const ObjectGraph&, std::uint32_t, const std::vector<std::uint32_t>&>(), py::arg("graph"),
            py::arg("goal_instance_id"), py::arg("bad_goal_ids") = std::vector<std::uint32_t>{})
       .def("instance_cost", &GtTopologicalGoal::instanceCost, py::arg("id"))

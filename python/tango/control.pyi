@@ -180,7 +180,7 @@ class ControlOutput:
 def controller_intrinsics(camera: tango.CameraConfig, reference_compat: bool = ...) -> tango.Intrinsics: ...
 
 class TangoController:
-    """The TANGO local controller (spec §11); one per episode."""
+    """The TANGO local controller (docs/reference.md §11); one per episode."""
     @overload
     def __init__(self, config: tango.control.TangoControllerConfig, intrinsics: tango.Intrinsics) -> None: ...
     @overload
@@ -194,7 +194,7 @@ class TangoController:
     def intrinsics(self) -> tango.Intrinsics: ...
 
 class RoboHopController:
-    """RoboHop segment servoing as a controller (spec §12)."""
+    """RoboHop segment servoing as a controller (docs/reference.md §12)."""
     def __init__(self, config: tango.control.RoboHopConfig = ..., reference_compat: bool = ...) -> None: ...
     def step(self, goal_mask: npt.NDArray[Any], segments: object = ..., instances: object = ...) -> tango.control.ControlOutput: ...
 

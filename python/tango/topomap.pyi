@@ -9,7 +9,7 @@ import numpy.typing as npt
 import tango
 
 class MapBuildConfig:
-    """Map building from a teach run (spec §7)."""
+    """Map building from a teach run (docs/reference.md §7)."""
     def __init__(self, **kwargs) -> None: ...
     window: int
     match_area: bool
@@ -24,7 +24,7 @@ class MapBuildConfig:
     def __eq__(self, arg0: tango.topomap.MapBuildConfig) -> bool: ...
 
 class PlannerConfig:
-    """Goal target set (spec §9.2)."""
+    """Goal target set (docs/reference.md §9.2)."""
     def __init__(self, **kwargs) -> None: ...
     use_goal_nbrs: bool
     def to_dict(self) -> dict: ...
@@ -37,7 +37,7 @@ class PlannerConfig:
     def __eq__(self, arg0: tango.topomap.PlannerConfig) -> bool: ...
 
 class LocalizerConfig:
-    """Localisation window and history (spec §8)."""
+    """Localisation window and history (docs/reference.md §8)."""
     def __init__(self, **kwargs) -> None: ...
     loc_radius: int
     reloc_rad_add: int
@@ -69,7 +69,7 @@ class TopologicalGoalConfig:
     def __eq__(self, arg0: tango.topomap.TopologicalGoalConfig) -> bool: ...
 
 class GtMetricConfig:
-    """gt-metric goal masks (spec §10.1)."""
+    """gt-metric goal masks (docs/reference.md §10.1)."""
     def __init__(self, **kwargs) -> None: ...
     samples_per_instance: int
     min_area_fraction: float
@@ -257,14 +257,14 @@ class LocalizeResult:
     def lost(self) -> bool: ...
 
 class Localizer:
-    """Localisation of a view against the map (spec §8)."""
+    """Localisation of a view against the map (docs/reference.md §8)."""
     def __init__(self, map: object, matcher: object, goal_image: int, config: tango.topomap.LocalizerConfig = ..., start_image: Optional[int] = ...) -> None: ...
     def localize(self, observation: tango.Observation, segments: tango.perception.Segments) -> tango.topomap.LocalizeResult: ...
     @property
     def estimate(self) -> int: ...
 
 class TopologicalGoalSource:
-    """Per-step goal masks of the no-gt flow (spec §10.3)."""
+    """Per-step goal masks of the no-gt flow (docs/reference.md §10.3)."""
     def __init__(self, map: object, matcher: object, goal_node: int, config: tango.topomap.TopologicalGoalConfig = ..., start_image: Optional[int] = ...) -> None: ...
     def step(self, observation: tango.Observation, segments: tango.perception.Segments) -> tango.topomap.GoalMask: ...
     @property
@@ -273,7 +273,7 @@ class TopologicalGoalSource:
     def planner(self) -> tango.topomap.GlobalPlanner: ...
 
 class GtTopologicalGoal:
-    """gt-topological goal source (spec §10.2)."""
+    """gt-topological goal source (docs/reference.md §10.2)."""
     def __init__(self, graph: tango.topomap.ObjectGraph, goal_instance_id: int, bad_goal_ids: list[int] = ...) -> None: ...
     def instance_cost(self, id: int) -> float: ...
     def goal_mask(self, instances: npt.NDArray[Any]) -> tango.topomap.GoalMask: ...

@@ -56,11 +56,11 @@ def test_wrong_types_raise():
 
 
 def test_bad_camera_raises_tango_error():
-    with pytest.raises(tango.Error, match="camera.hfov_deg = 500"):
+    with pytest.raises(tango.Error, match="hfov_deg = 500"):
         tango.CameraConfig(hfov_deg=500.0)
     c = tango.CameraConfig()
     c.width = 2  # attributes are checked where the config is used
-    with pytest.raises(tango.Error, match="camera.width = 2"):
+    with pytest.raises(tango.Error, match="width = 2"):
         c.validate()
     with pytest.raises(tango.Error, match="camera.width"):
         tango.Intrinsics.from_config(c)
@@ -147,7 +147,7 @@ def test_nested_configs_are_references_and_nested_dicts():
         nested.from_dict({"camera": {"widht": 1}})
     with pytest.raises(tango.Error, match="camera.hfov_deg"):
         nested.from_dict({"camera": {"hfov_deg": 0.0}})
-    with pytest.raises(tango.Error, match="testing.steps"):
+    with pytest.raises(tango.Error, match="^steps = 0"):
         nested(steps=0)
 
 

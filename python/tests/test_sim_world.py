@@ -69,8 +69,12 @@ def test_episode_runner_reaches_the_goal(world):
 
 
 def test_bad_sim_inputs_raise(world):
-    with pytest.raises(tango.Error, match="camera"):
+    with pytest.raises(tango.Error, match="^width = 0"):  # the constructor's keyword, checked there
         world.renderer.render(world.episode.teach_poses[0], tango.CameraConfig(width=0))
+    bad_camera = tango.CameraConfig()
+    bad_camera.width = 0  # attributes are checked where the config is used: the render call's argument
+    with pytest.raises(tango.Error, match="^camera.width = 0"):
+        world.renderer.render(world.episode.teach_poses[0], bad_camera)
     with pytest.raises(tango.Error):
         world.renderer.render(tango.Pose([np.nan, 0, 0]), tango.CameraConfig())
     with pytest.raises(tango.Error):

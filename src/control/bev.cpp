@@ -11,28 +11,28 @@ namespace tango::control {
 int BevConfig::cols() const { return static_cast<int>(std::lround(2.0 * x_half_width_m / cell_size_m)); }
 int BevConfig::rows() const { return static_cast<int>(std::lround(z_max_m / cell_size_m)); }
 
-void BevConfig::validate() const {
-  require(std::isfinite(cell_size_m) && cell_size_m >= 0.01 && cell_size_m <= 1.0,
-          "bev.cell_size_m = {}: expected in [0.01, 1]", cell_size_m);
+void BevConfig::validate(const ConfigKey& key) const {
+  require(std::isfinite(cell_size_m) && cell_size_m >= 0.01 && cell_size_m <= 1.0, "{} = {}: expected in [0.01, 1]",
+          key("cell_size_m"), cell_size_m);
   require(std::isfinite(x_half_width_m) && x_half_width_m > 0.0 && x_half_width_m <= 100.0,
-          "bev.x_half_width_m = {}: expected in (0, 100]", x_half_width_m);
-  require(std::isfinite(z_max_m) && z_max_m > 0.0 && z_max_m <= 100.0, "bev.z_max_m = {}: expected in (0, 100]",
+          "{} = {}: expected in (0, 100]", key("x_half_width_m"), x_half_width_m);
+  require(std::isfinite(z_max_m) && z_max_m > 0.0 && z_max_m <= 100.0, "{} = {}: expected in (0, 100]", key("z_max_m"),
           z_max_m);
   require(cols() >= 4 && cols() <= 2048 && rows() >= 4 && rows() <= 2048,
-          "bev: grid of {} x {} cells (cell_size_m = {}): expected 4 to 2048 cells per side", rows(), cols(),
-          cell_size_m);
-  require(cols() % 2 == 0, "bev.x_half_width_m = {}: expected a whole number of cells per side", x_half_width_m);
-  require(z_offset_cells >= 0 && z_offset_cells < rows(), "bev.z_offset_cells = {}: expected in [0, {})",
+          "{} = {} and {} = {} give {} x {} cells: expected 4 to 2048 cells per side", key("cell_size_m"), cell_size_m,
+          key("x_half_width_m"), x_half_width_m, rows(), cols());
+  require(cols() % 2 == 0, "{} = {}: expected a whole number of cells per side", key("x_half_width_m"), x_half_width_m);
+  require(z_offset_cells >= 0 && z_offset_cells < rows(), "{} = {}: expected in [0, {})", key("z_offset_cells"),
           z_offset_cells, rows());
-  require(std::isfinite(y_max_m) && y_max_m > 0.0, "bev.y_max_m = {}: expected > 0", y_max_m);
+  require(std::isfinite(y_max_m) && y_max_m > 0.0, "{} = {}: expected > 0", key("y_max_m"), y_max_m);
   require(std::isfinite(camera_height_m) && camera_height_m > 0.0 && camera_height_m < 10.0,
-          "bev.camera_height_m = {}: expected in (0, 10)", camera_height_m);
+          "{} = {}: expected in (0, 10)", key("camera_height_m"), camera_height_m);
   require(std::isfinite(robot_height_m) && robot_height_m > 0.0 && robot_height_m < 10.0,
-          "bev.robot_height_m = {}: expected in (0, 10)", robot_height_m);
-  require(erosion_cells >= 1 && erosion_cells <= 9, "bev.erosion_cells = {}: expected in [1, 9]", erosion_cells);
-  require(blur_cells >= 1 && blur_cells <= 15 && blur_cells % 2 == 1, "bev.blur_cells = {}: expected odd, in [1, 15]",
-          blur_cells);
-  require(std::isfinite(cost_scale) && cost_scale > 0.0, "bev.cost_scale = {}: expected > 0", cost_scale);
+          "{} = {}: expected in (0, 10)", key("robot_height_m"), robot_height_m);
+  require(erosion_cells >= 1 && erosion_cells <= 9, "{} = {}: expected in [1, 9]", key("erosion_cells"), erosion_cells);
+  require(blur_cells >= 1 && blur_cells <= 15 && blur_cells % 2 == 1, "{} = {}: expected odd, in [1, 15]",
+          key("blur_cells"), blur_cells);
+  require(std::isfinite(cost_scale) && cost_scale > 0.0, "{} = {}: expected > 0", key("cost_scale"), cost_scale);
 }
 
 BevRays bevRays(const Intrinsics& k, bool reference_compat) {

@@ -1,5 +1,5 @@
 #pragma once
-// Bird's-eye-view (BEV) traversability grid of the TANGO controller (spec §11.1-11.2).
+// Bird's-eye-view (BEV) traversability grid of the TANGO controller (docs/reference.md §11.1-11.2).
 //
 // Grid geometry (camera frame: x right, y down, z forward): `cols` columns cover
 // X in (-x_half_width_m, x_half_width_m), column of X = floor(X / cell) + cols / 2;
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/camera.hpp"
+#include "core/config_key.hpp"
 
 namespace tango::control {
 
@@ -28,7 +29,7 @@ struct BevConfig {
 
   int cols() const;  // 80 with the defaults
   int rows() const;  // 80 with the defaults
-  void validate() const;  // throws tango::Error: "bev.cell_size_m = -0.1: expected > 0"
+  void validate(const ConfigKey& key = {}) const;  // throws tango::Error: "bev.cell_size_m = -0.1: expected > 0"
   template <class V>
   void visit(V&& v) {
     v("cell_size_m", cell_size_m, "edge of one BEV cell, metres");
@@ -44,7 +45,7 @@ struct BevConfig {
   }
 };
 
-// Cell of a camera-frame point (X, Z), floor-based (spec §11.1); may be out of range.
+// Cell of a camera-frame point (X, Z), floor-based (docs/reference.md §11.1); may be out of range.
 struct BevCell {
   int row = 0;
   int col = 0;
@@ -52,7 +53,7 @@ struct BevCell {
 };
 
 // Occupancy of one frame: `free` = 1 where >= 1 traversable point and no
-// non-traversable point fell (spec §11.2 step 5); `occupied` = 1 where >= 1
+// non-traversable point fell (docs/reference.md §11.2 step 5); `occupied` = 1 where >= 1
 // non-traversable point fell. Buffers are reused across calls of projectToBev.
 struct BevGrids {
   cv::Mat free;      // CV_8UC1 rows x cols, 0/1

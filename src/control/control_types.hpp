@@ -12,7 +12,7 @@
 
 namespace tango::control {
 
-// One query segment as RoboHop sees it (spec §9.4 item 6): its path-length cost and
+// One query segment as RoboHop sees it (docs/reference.md §9.4 item 6): its path-length cost and
 // centroid pixel (x = col, y = row). cost >= outlier_cost (99) = unknown.
 struct SegmentCost {
   double cost = 0.0;
@@ -25,7 +25,7 @@ struct ControlInput {
   cv::Mat traversable;  // CV_8UC1, nonzero = traversable floor
   cv::Mat goal_mask;    // CV_32FC1 per-pixel path-length cost, >= 99 = unknown
   // RoboHop's segments. If empty: from `instances` (CV_32SC1, one segment per id, cost at
-  // its first pixel, spec §12 item 1) when given, else the goal mask's 4-connected
+  // its first pixel, docs/reference.md §12.1) when given, else the goal mask's 4-connected
   // regions of equal value.
   std::optional<std::vector<SegmentCost>> segments;
   cv::Mat instances;
@@ -36,8 +36,8 @@ enum class ActingController { kTango, kRoboHop, kNone };
 // Why the step ended as it did (eval counts these).
 enum class StepReason {
   kTangoPath,         // TANGO planned and steered
-  kTooFewFreeCells,   // <= min_free_cells free cells after erosion (spec §11.8 a)
-  kPathTooShort,      // goal cell = start cell, path of <= 1 cell (spec §11.8 b)
+  kTooFewFreeCells,   // <= min_free_cells free cells after erosion (docs/reference.md §11.8 (a))
+  kPathTooShort,      // goal cell = start cell, path of <= 1 cell (docs/reference.md §11.8 (b))
   kGoalWithoutDepth,  // fixed mode: the farthest goal pixel has no depth
   kRoboHopOnly,       // the RoboHop controller alone
 };
@@ -55,7 +55,7 @@ struct RoboHopDebug {
 
 struct TangoDebug {
   bool reference_compat = false;  // which geometry the path coordinates use
-  BevGrids bev;              // free / occupied, spec §11.2
+  BevGrids bev;              // free / occupied, docs/reference.md §11.2
   cv::Mat eroded;            // CV_8UC1 after the safety margin
   cv::Mat cost;              // CV_32FC1 planning cost (C - min C); empty when not planned
   int free_cells = 0;        // sum of `eroded`

@@ -6,15 +6,15 @@
 
 namespace tango::control {
 
-void RoboHopConfig::validate() const {
-  require(std::isfinite(gain), "robohop.gain = {}: expected finite", gain);
-  require(std::isfinite(tau) && tau >= 0.0 && tau <= 100.0, "robohop.tau = {}: expected in [0, 100]", tau);
-  require(std::isfinite(v_m) && v_m >= 0.0 && v_m <= 5.0, "robohop.v_m = {}: expected in [0, 5]", v_m);
-  require(std::isfinite(outlier_cost), "robohop.outlier_cost = {}: expected finite", outlier_cost);
-  require(std::isfinite(degenerate_yaw_rad) && std::abs(degenerate_yaw_rad) <= 3.15,
-          "robohop.degenerate_yaw_rad = {}: expected in [-pi, pi]", degenerate_yaw_rad);
+void RoboHopConfig::validate(const ConfigKey& key) const {
+  require(std::isfinite(gain), "{} = {}: expected finite", key("gain"), gain);
+  require(std::isfinite(tau) && tau >= 0.0 && tau <= 100.0, "{} = {}: expected in [0, 100]", key("tau"), tau);
+  require(std::isfinite(v_m) && v_m >= 0.0 && v_m <= 5.0, "{} = {}: expected in [0, 5]", key("v_m"), v_m);
+  require(std::isfinite(outlier_cost), "{} = {}: expected finite", key("outlier_cost"), outlier_cost);
+  require(std::isfinite(degenerate_yaw_rad) && std::abs(degenerate_yaw_rad) <= 3.15, "{} = {}: expected in [-pi, pi]",
+          key("degenerate_yaw_rad"), degenerate_yaw_rad);
   require(std::isfinite(degenerate_v_m) && degenerate_v_m >= 0.0 && degenerate_v_m <= 5.0,
-          "robohop.degenerate_v_m = {}: expected in [0, 5]", degenerate_v_m);
+          "{} = {}: expected in [0, 5]", key("degenerate_v_m"), degenerate_v_m);
 }
 
 RoboHopConfig tangoFallbackPreset() {
@@ -26,17 +26,18 @@ RoboHopConfig tangoFallbackPreset() {
   return c;
 }
 
-void TangoControllerConfig::validate() const {
-  bev.validate();
-  require(std::isfinite(v_m) && v_m >= 0.0 && v_m <= 5.0, "controller.v_m = {}: expected in [0, 5]", v_m);
-  require(std::isfinite(kp) && std::isfinite(ki) && std::isfinite(kd), "controller.kp/ki/kd = {}/{}/{}: expected finite",
-          kp, ki, kd);
-  require(std::isfinite(time_delta_s) && time_delta_s > 0.0, "controller.time_delta_s = {}: expected > 0", time_delta_s);
-  require(path_stride >= 1 && path_stride <= 100, "controller.path_stride = {}: expected in [1, 100]", path_stride);
-  require(spline_samples >= 2 && spline_samples <= 10000, "controller.spline_samples = {}: expected in [2, 10000]",
+void TangoControllerConfig::validate(const ConfigKey& key) const {
+  bev.validate(key / "bev");
+  require(std::isfinite(v_m) && v_m >= 0.0 && v_m <= 5.0, "{} = {}: expected in [0, 5]", key("v_m"), v_m);
+  for (const auto& [name, gain] : {std::pair{"kp", kp}, {"ki", ki}, {"kd", kd}})
+    require(std::isfinite(gain), "{} = {}: expected finite", key(name), gain);
+  require(std::isfinite(time_delta_s) && time_delta_s > 0.0, "{} = {}: expected > 0", key("time_delta_s"),
+          time_delta_s);
+  require(path_stride >= 1 && path_stride <= 100, "{} = {}: expected in [1, 100]", key("path_stride"), path_stride);
+  require(spline_samples >= 2 && spline_samples <= 10000, "{} = {}: expected in [2, 10000]", key("spline_samples"),
           spline_samples);
-  require(min_free_cells >= 0, "controller.min_free_cells = {}: expected >= 0", min_free_cells);
-  fallback.validate();
+  require(min_free_cells >= 0, "{} = {}: expected >= 0", key("min_free_cells"), min_free_cells);
+  fallback.validate(key / "fallback");
 }
 
 }  // namespace tango::control

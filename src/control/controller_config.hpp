@@ -1,12 +1,13 @@
 #pragma once
 // Settings of the local controllers. Defaults are the reference's evaluation values
-// (spec §11, §12, §16); `reference_compat` switches from our fixed behaviour to the
+// (docs/reference.md §11, §12, §16); `reference_compat` switches from our fixed behaviour to the
 // reference's, quirks included (docs/controller.md lists each difference).
 #include "control/bev.hpp"
+#include "core/config_key.hpp"
 
 namespace tango::control {
 
-// RoboHop segment servoing (paper Eq. 1, spec §12).
+// RoboHop segment servoing (paper Eq. 1, docs/reference.md §12).
 struct RoboHopConfig {
   double gain = 1.0;               // yaw = gain * weighted x offset / (W/2), rad per step (paper: 0.4)
   double tau = 5.0;                // softmax temperature on min-max normalised costs
@@ -15,7 +16,7 @@ struct RoboHopConfig {
   double degenerate_yaw_rad = -0.1;  // <= 1 inlier: turn (reference: 0.1 rad to the left)
   double degenerate_v_m = 0.0;       // <= 1 inlier: forward displacement (reference: 0)
 
-  void validate() const;  // throws tango::Error "robohop.gain = nan: expected finite"
+  void validate(const ConfigKey& key = {}) const;  // throws tango::Error "robohop.gain = nan: expected finite"
   template <class V>
   void visit(V&& v) {
     v("gain", gain, "yaw gain G (rad per step at the image edge)");
@@ -27,14 +28,14 @@ struct RoboHopConfig {
   }
 };
 
-// The TANGO controller's fallback (spec §11.8): gain 1, tau 10 (the reference's tao=5 is
+// The TANGO controller's fallback (docs/reference.md §11.8): gain 1, tau 10 (the reference's tao=5 is
 // commented out), 0.01 m per step whatever RoboHop returns.
 RoboHopConfig tangoFallbackPreset();
 
 struct TangoControllerConfig {
   BevConfig bev;                  // grid, margin, cost map
   double v_m = 0.05;              // forward displacement per step on a TANGO path, metres
-  double kp = 0.25;               // heading PID gains (spec §11.7)
+  double kp = 0.25;               // heading PID gains (docs/reference.md §11.7)
   double ki = 0.0;
   double kd = 0.0;
   double time_delta_s = 0.1;      // PID time step (only the zero-gain terms use it)
@@ -49,7 +50,7 @@ struct TangoControllerConfig {
   // equal RoboHop weights and image centre W//2.
   bool reference_compat = false;
 
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("bev", bev, "bird's-eye-view grid and cost map");

@@ -1,5 +1,5 @@
 #pragma once
-// Safety margin and planning cost of the TANGO BEV (spec §11.3).
+// Safety margin and planning cost of the TANGO BEV (docs/reference.md §11.3).
 #include <opencv2/core/mat.hpp>
 
 namespace tango::control {

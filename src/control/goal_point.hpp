@@ -1,5 +1,5 @@
 #pragma once
-// The metric sub-goal of the TANGO controller (spec §11.4): the farthest pixel of the
+// The metric sub-goal of the TANGO controller (docs/reference.md §11.4): the farthest pixel of the
 // least-cost goal-mask region, unprojected and placed in the BEV grid.
 #include <opencv2/core/mat.hpp>
 
@@ -24,7 +24,7 @@ struct GoalPoint {
 // goal_mask: CV_32FC1 path-length costs (finite; >= outlier_cost = unknown), same size.
 // Reference: cell = trunc(X / cell) + cols/2, trunc(Z / cell) - z_offset, each clipped,
 // computed in float32; and with >= 2 tied pixels the reference's mixed indices (the
-// second pixel's row used as the column, spec §11.4). Fixed: floor, as the BEV, and the
+// second pixel's row used as the column, docs/reference.md §11.4). Fixed: floor, as the BEV, and the
 // first tied pixel. tango::Error on a wrong type, size or a non-finite cost.
 GoalPoint computeGoalPoint(const cv::Mat& depth, const cv::Mat& goal_mask, const Intrinsics& intrinsics,
                            const BevConfig& bev, bool reference_compat, double outlier_cost);

@@ -37,7 +37,7 @@ const std::vector<BevCell>& GridPlanner::plan(const cv::Mat& cost, BevCell start
   path_.clear();
   if (path_.capacity() < static_cast<std::size_t>(n)) path_.reserve(n);
 
-  // Neighbour scan order of networkx's adjacency (spec §11.5) as padded-index offsets.
+  // Neighbour scan order of networkx's adjacency (docs/reference.md §11.5) as padded-index offsets.
   const int offset[8] = {-pc - 1, -pc, -pc + 1, -1, pc, 1, pc + 1, pc - 1};
   const double diagonal = std::sqrt(2.0);
   const double step[8] = {diagonal, 1.0, diagonal, 1.0, 1.0, 1.0, diagonal, diagonal};

@@ -1,5 +1,5 @@
 #pragma once
-// Dijkstra on the 8-connected BEV cost grid (spec §11.5). Every cell is a node, so any
+// Dijkstra on the 8-connected BEV cost grid (docs/reference.md §11.5). Every cell is a node, so any
 // two in-grid cells are connected and a path always exists. A GridPlanner keeps its
 // scratch (distances, heap, path) between calls: repeated plans on grids of the same
 // size allocate nothing.

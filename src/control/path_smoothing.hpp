@@ -1,5 +1,5 @@
 #pragma once
-// From grid cells to a smooth metric path with headings (spec §11.6): keep every
+// From grid cells to a smooth metric path with headings (docs/reference.md §11.6): keep every
 // `stride`-th cell, fit an interpolating cubic spline x(t), z(t), sample it, and give each
 // sample the heading of the step that reaches it.
 #include <vector>
@@ -24,7 +24,7 @@ struct SmoothedPath {
 };
 
 // Metric position of a cell. Reference: x = -x_half_width + cell * col, z = cell * row (the
-// cell's near-left corner, without the row offset; spec §11.1). Fixed: the cell centre,
+// cell's near-left corner, without the row offset; docs/reference.md §11.1). Fixed: the cell centre,
 // z including the z_offset_cells rows before row 0.
 PathPose cellPosition(BevCell cell, const BevConfig& bev, bool reference_compat);
 

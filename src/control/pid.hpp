@@ -1,5 +1,5 @@
 #pragma once
-// The reference's PID (spec §11.7, pid.py SteerPID): error = goal - actual,
+// The reference's PID (docs/reference.md §11.7, pid.py SteerPID): error = goal - actual,
 // integral += error * dt, derivative = (error - previous error) / dt,
 // control = kp * error + ki * integral + kd * derivative + bias. State lasts an episode.
 namespace tango::control {

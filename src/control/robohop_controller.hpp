@@ -1,5 +1,5 @@
 #pragma once
-// RoboHop segment servoing (paper Eq. 1, spec §12): steer toward the softmax-weighted
+// RoboHop segment servoing (paper Eq. 1, docs/reference.md §12): steer toward the softmax-weighted
 // mean horizontal offset of the segments with known path-length costs.
 #include <vector>
 
@@ -9,7 +9,7 @@
 namespace tango::control {
 
 // One segment per instance id (0 included), ascending ids: centroid = mean pixel, cost =
-// goal mask at the instance's first pixel in row-major order (spec §12 item 1).
+// goal mask at the instance's first pixel in row-major order (docs/reference.md §12.1).
 // instances: CV_32SC1, goal_mask: CV_32FC1 of the same size; tango::Error otherwise.
 std::vector<SegmentCost> segmentsFromInstances(const cv::Mat& instances, const cv::Mat& goal_mask);
 
@@ -31,7 +31,7 @@ Command roboHopCommand(const std::vector<SegmentCost>& segments, int image_width
 std::vector<SegmentCost> roboHopSegments(const ControlInput& input);
 
 // The RoboHop method as a per-episode controller. Unlike the reference's robohop method it
-// does not feed its output velocity back in (spec §12 item 7): v never latches at 0.
+// does not feed its output velocity back in (docs/reference.md §12.7): v never latches at 0.
 class RoboHopController {
  public:
   explicit RoboHopController(RoboHopConfig config = {}, bool reference_compat = false);

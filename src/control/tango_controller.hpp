@@ -1,8 +1,8 @@
 #pragma once
-// The TANGO local controller (spec §11): BEV traversability from metric depth and a
+// The TANGO local controller (docs/reference.md §11): BEV traversability from metric depth and a
 // traversable mask → safety margin → cost map → grid Dijkstra to the farthest point of the
 // least-cost goal region → smoothed path → PID on its first heading, at a fixed speed.
-// Without a usable path it hands over to RoboHop servoing (auto-switch, spec §11.8).
+// Without a usable path it hands over to RoboHop servoing (auto-switch, docs/reference.md §11.8).
 //
 // A per-episode object (PID state); cheap to construct; not thread-safe (it reuses its
 // scratch buffers, so steady-state steps allocate little and plan without allocating).

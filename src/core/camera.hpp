@@ -3,6 +3,7 @@
 // Pixel (row r, col c) has image coordinates u = c, v = r (its centre), so a ray is
 // K^-1 [c, r, 1]^T and a planar depth d gives the camera point d * K^-1 [c, r, 1]^T.
 #include "core/config.hpp"
+#include "core/config_key.hpp"
 #include "core/geometry.hpp"
 
 namespace tango {
@@ -13,9 +14,9 @@ struct CameraConfig {
   int height = 240;                // pixels
   double height_m = 0.4;           // optical centre above the agent base (robot camera)
   double max_depth_m = 10.0;       // depth beyond this reads 0 (no hit)
-  bool reference_intrinsics = false;  // reference quirk (spec §0): fy from hfov, cx = W/2, cy = H/2
+  bool reference_intrinsics = false;  // reference quirk (docs/reference.md §0): fy from hfov, cx = W/2, cy = H/2
 
-  void validate() const;  // throws tango::Error naming the bad field
+  void validate(const ConfigKey& key = {}) const;  // throws tango::Error naming the bad field
   template <class V>
   void visit(V&& v) {
     v("hfov_deg", hfov_deg, "horizontal field of view, degrees");
@@ -33,7 +34,7 @@ struct Intrinsics {
   int width = 0, height = 0;
 
   // Square pixels (fy = fx), principal point at the image centre ((W-1)/2, (H-1)/2),
-  // unless config.reference_intrinsics (spec §0).
+  // unless config.reference_intrinsics (docs/reference.md §0).
   static Intrinsics fromConfig(const CameraConfig& config);
 
   // Camera-frame point of pixel (col u, row v) at planar depth d (metres).

@@ -1,13 +1,15 @@
 #pragma once
 // One field list per config struct feeds the YAML loader, the CLI `--set key=value`
-// overrides, JSON dumps and the Python attributes (STYLE.md "spell each field once").
+// overrides, JSON dumps and the Python attributes (docs/architecture.md §3 "spell each field once").
 //
 // A config struct lists its fields once:
 //   template <class V> void visit(V&& v) {
 //     v("cell_size_m", cell_size_m, "edge of one BEV cell, metres");
 //     v("camera", camera, "camera model");          // nested struct with its own visit()
 //   }
-// and keeps its defaults in-class and its checks in validate().
+// and keeps its defaults in-class and its checks in validate(const ConfigKey& key), which
+// names each field as key("cell_size_m") and passes key / "camera" to a nested struct's
+// validate() (core/config_key.hpp): errors then name the full dotted key the user wrote.
 #include <nlohmann/json_fwd.hpp>
 
 #include <cstdint>
@@ -16,6 +18,8 @@
 #include <type_traits>
 #include <variant>
 #include <vector>
+
+#include "core/config_key.hpp"
 
 namespace tango {
 

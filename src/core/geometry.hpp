@@ -31,7 +31,7 @@ Eigen::Isometry3d worldFromAgent(const Pose& pose);
 // mounted `camera_height_m` above the agent base, looking along the heading, to world.
 Eigen::Isometry3d worldFromCamera(const Pose& pose, double camera_height_m);
 
-// A controller's output for one step, in the reference's convention (spec §3.3, §11.7):
+// A controller's output for one step, in the reference's convention (docs/reference.md §3.3, §11.7):
 // v is a displacement along the heading in metres per step; yaw_rad > 0 turns RIGHT.
 // sim::Agent applies it as a world-yaw change of -yaw_rad.
 struct Command {

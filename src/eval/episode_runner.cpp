@@ -39,7 +39,7 @@ RunGoal runGoal(const sim::Episode& episode, const sim::NavMesh& navmesh, const 
   g.position = alt.position;
   g.instance_id = alt.instance_id;
   g.image = alt.image_index;
-  // Spec §14.1: the start is the teach pose closest to 3 / 5 m geodesic from the alt goal.
+  // docs/reference.md §14.1: the start is the teach pose closest to 3 / 5 m geodesic from the alt goal.
   if (d == sim::Difficulty::kFull) return g;
   std::vector<double> dist;
   dist.reserve(episode.teach_poses.size());

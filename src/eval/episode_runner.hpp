@@ -1,5 +1,5 @@
 #pragma once
-// Runs one episode of the benchmark (spec §1 per-step loop): from the start pose of a
+// Runs one episode of the benchmark (docs/reference.md §1 per-step loop): from the start pose of a
 // difficulty, each step checks success (geodesic <= radius), renders the robot camera,
 // computes the goal mask of the goal source, and applies the controller's command
 // through the navmesh. The maps of the topological goal sources are built from the
@@ -26,7 +26,7 @@ struct RunTrace {
   EpisodeRecorder* recorder = nullptr;              // per-step panels when set
 };
 
-// Where a run starts and what it must reach (teach or alt goal, spec §3.5, §14.1).
+// Where a run starts and what it must reach (teach or alt goal, docs/reference.md §3.5, §14.1).
 struct RunGoal {
   Vec3d position = Vec3d::Zero();  // success is measured to this point
   std::uint32_t instance_id = 0;   // goal object

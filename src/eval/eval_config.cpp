@@ -8,31 +8,32 @@
 namespace tango::eval {
 namespace {
 
-void requireAllOf(const char* key, const std::vector<std::string>& values, std::initializer_list<const char*> allowed) {
-  require(!values.empty(), "eval.{} is empty: expected at least one value", key);
-  for (const auto& v : values) requireOneOf(fmt::format("eval.{}", key), v, allowed);
+void requireAllOf(const std::string& key, const std::vector<std::string>& values,
+                  std::initializer_list<const char*> allowed) {
+  require(!values.empty(), "{} is empty: expected at least one value", key);
+  for (const auto& v : values) requireOneOf(key, v, allowed);
 }
 
 }  // namespace
 
-void EvalConfig::validate() const {
-  requireAllOf("controllers", controllers, {"robohop", "tango", "tango-noswitch"});
-  requireAllOf("goal_sources", goal_sources, {"gt-metric", "gt-topological", "no-gt"});
-  requireAllOf("difficulties", difficulties, {"easy", "hard", "full"});
-  requireAllOf("goals", goals, {"teach", "alt"});
-  require(max_steps >= 1 && max_steps <= 100000, "eval.max_steps = {}: expected in [1, 100000]", max_steps);
-  require(success_distance_m > 0 && success_distance_m < 100, "eval.success_distance_m = {}: expected in (0, 100)",
-          success_distance_m);
-  require(threads >= 0 && threads <= 256, "eval.threads = {}: expected in [0, 256]", threads);
-  require(record_episodes >= 0, "eval.record_episodes = {}: expected >= 0", record_episodes);
+void EvalConfig::validate(const ConfigKey& key) const {
+  requireAllOf(key("controllers"), controllers, {"robohop", "tango", "tango-noswitch"});
+  requireAllOf(key("goal_sources"), goal_sources, {"gt-metric", "gt-topological", "no-gt"});
+  requireAllOf(key("difficulties"), difficulties, {"easy", "hard", "full"});
+  requireAllOf(key("goals"), goals, {"teach", "alt"});
+  require(max_steps >= 1 && max_steps <= 100000, "{} = {}: expected in [1, 100000]", key("max_steps"), max_steps);
+  require(success_distance_m > 0 && success_distance_m < 100, "{} = {}: expected in (0, 100)",
+          key("success_distance_m"), success_distance_m);
+  require(threads >= 0 && threads <= 256, "{} = {}: expected in [0, 256]", key("threads"), threads);
+  require(record_episodes >= 0, "{} = {}: expected >= 0", key("record_episodes"), record_episodes);
   perception::perceptionPreset(perception_preset);  // throws on unknown names
-  perception.validate();
-  tango.validate();
-  robohop.validate();
-  map.validate();
-  topological.validate();
-  gt_metric.validate();
-  render.validate();
+  perception.validate(key / "perception");
+  tango.validate(key / "tango");
+  robohop.validate(key / "robohop");
+  map.validate(key / "map");
+  topological.validate(key / "topological");
+  gt_metric.validate(key / "gt_metric");
+  render.validate(key / "render");
 }
 
 EvalConfig loadEvalConfig(const std::string& path, const std::vector<std::string>& overrides) {

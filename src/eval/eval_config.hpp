@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "control/controller_config.hpp"
+#include "core/config_key.hpp"
 #include "perception/perception_config.hpp"
 #include "sim/renderer.hpp"
 #include "topomap/gt_metric.hpp"
@@ -17,7 +18,7 @@ struct EvalConfig {
   std::vector<std::string> controllers{"robohop", "tango"};  // robohop | tango | tango-noswitch
   std::vector<std::string> goal_sources{"gt-metric"};        // gt-metric | gt-topological | no-gt
   std::vector<std::string> difficulties{"easy", "hard", "full"};
-  std::vector<std::string> goals{"teach"};  // teach | alt (seen-but-unvisited, spec §14.1)
+  std::vector<std::string> goals{"teach"};  // teach | alt (seen-but-unvisited, docs/reference.md §14.1)
   int max_steps = 500;
   double success_distance_m = 1.0;  // geodesic, checked before every step and after the last
   int threads = 0;                  // 0 = all cores
@@ -34,7 +35,7 @@ struct EvalConfig {
   topomap::GtMetricConfig gt_metric;
   sim::RenderConfig render;
 
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("controllers", controllers, "controllers to run: robohop, tango, tango-noswitch");
@@ -49,11 +50,11 @@ struct EvalConfig {
     v("record_episodes", record_episodes, "record step panels and an MP4 for this many episodes");
     v("perception_preset", perception_preset, "no-gt perception preset: gt, classical or dnn");
     v("perception", perception, "no-gt perception back-ends (edits the preset)");
-    v("tango", tango, "TANGO controller (spec §11)");
-    v("robohop", robohop, "RoboHop controller (spec §12)");
-    v("map", map, "map building for gt-topological and no-gt (spec §7)");
-    v("topological", topological, "localiser and planner (spec §8-9)");
-    v("gt_metric", gt_metric, "gt-metric goal masks (spec §10.1)");
+    v("tango", tango, "TANGO controller (docs/reference.md §11)");
+    v("robohop", robohop, "RoboHop controller (docs/reference.md §12)");
+    v("map", map, "map building for gt-topological and no-gt (docs/reference.md §7)");
+    v("topological", topological, "localiser and planner (docs/reference.md §8-9)");
+    v("gt_metric", gt_metric, "gt-metric goal masks (docs/reference.md §10.1)");
     v("render", render, "simulator shading");
   }
 };

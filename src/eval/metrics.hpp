@@ -1,7 +1,7 @@
 #pragma once
 // Per-episode outcome and the navigation metrics of the paper and of habitat:
 // success within a geodesic radius, SPL (Anderson et al. 2018, the correct formula —
-// the reference's evaluation script inverts it, spec §15.2) and path length.
+// the reference's evaluation script inverts it, docs/reference.md §15.2) and path length.
 #include <string>
 #include <vector>
 
@@ -22,7 +22,7 @@ double pathLength(const std::vector<Vec3d>& positions);
 // 0 for failures; tango::Error on negative or non-finite lengths.
 double spl(bool success, double shortest_m, double travelled_m);
 
-// Soft SPL-like progress: 1 for success, else max(0, 1 - final / start) (spec §15.2).
+// Soft SPL-like progress: 1 for success, else max(0, 1 - final / start) (docs/reference.md §15.2).
 double progress(bool success, double start_geodesic_m, double final_geodesic_m);
 
 }  // namespace tango::eval

@@ -23,7 +23,7 @@ namespace tango::eval {
 
 namespace {
 
-constexpr double kMinAreaRatio = 0.5;  // spec §6.2: the mapper's area-ratio test
+constexpr double kMinAreaRatio = 0.5;  // docs/reference.md §6.2: the mapper's area-ratio test
 
 template <class F>
 auto timed(double& ms, F&& f) {

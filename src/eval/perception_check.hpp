@@ -32,7 +32,7 @@ struct PerceptionCheckOptions {
   int robot_stride = 1;          // robot views every n-th teach pose (with views_per_pose in between)
   int views_per_pose = 4;        // robot views per teach pose, interpolated along the teach path: the
                                  // robot moves 0.05 m a step, teach poses are 0.2-0.25 m apart, and the
-                                 // localiser's history vote (spec §8) assumes several steps per image
+                                 // localiser's history vote (docs/reference.md §8) assumes several steps per image
   int localization_tolerance = 2;  // an estimate within this many teach images of the truth is correct
   void validate() const;         // tango::Error naming the field
 };
@@ -41,7 +41,7 @@ struct AssociationCounts {
   long predicted = 0;  // segment matches the matcher returned
   long correct = 0;    // ... whose two segments have the same non-zero majority instance
   long matchable = 0;  // source segments whose majority instance is the majority of a target segment
-                       // (passing the area-ratio test when match_area, spec §6.2)
+                       // (passing the area-ratio test when match_area, docs/reference.md §6.2)
   long recalled = 0;   // matchable source segments matched correctly
   double precision() const { return predicted > 0 ? static_cast<double>(correct) / predicted : 0.0; }
   double recall() const { return matchable > 0 ? static_cast<double>(recalled) / matchable : 0.0; }
@@ -99,7 +99,7 @@ Pose interpolateTeachPose(const std::vector<Pose>& poses, double t);
 std::vector<std::uint32_t> majorityInstances(const perception::Segments& segments, const cv::Mat& instances);
 
 // Scores `matches` of source → target segments given their majority instances (above).
-// `match_area` adds the spec §6.2 area-ratio test (> 0.5) to what counts as matchable.
+// `match_area` adds the docs/reference.md §6.2 area-ratio test (> 0.5) to what counts as matchable.
 AssociationCounts scoreAssociation(const std::vector<perception::SegmentMatch>& matches,
                                    const perception::Segments& source, const std::vector<std::uint32_t>& source_ids,
                                    const perception::Segments& target, const std::vector<std::uint32_t>& target_ids,

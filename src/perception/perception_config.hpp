@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/camera.hpp"
+#include "core/config_key.hpp"
 #include "perception/classical/classical_config.hpp"
 #include "perception/dnn/dnn_config.hpp"
 #include "perception/gt/gt_config.hpp"
@@ -26,7 +27,7 @@ struct PerceptionConfig {
   ClassicalConfig classical;
   DnnConfig dnn;
 
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("segmenter", segmenter, "gt | classical | dnn");
@@ -46,7 +47,7 @@ struct PerceptionContext {
   const sim::Scene* scene = nullptr;
 };
 
-// Presets (edit a config, STYLE.md): "gt", "classical", "dnn" as in --perception.
+// Presets (edit a config, docs/architecture.md §3): "gt", "classical", "dnn" as in --perception.
 PerceptionConfig perceptionPreset(const std::string& name);
 
 }  // namespace tango::perception

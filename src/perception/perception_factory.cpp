@@ -13,14 +13,14 @@
 
 namespace tango::perception {
 
-void PerceptionConfig::validate() const {
-  requireOneOf("perception.segmenter", segmenter, {"gt", "classical", "dnn"});
-  requireOneOf("perception.matcher", matcher, {"gt", "classical", "dnn"});
-  requireOneOf("perception.depth", depth, {"sensor", "dnn"});
-  requireOneOf("perception.traversability", traversability, {"gt", "geometric", "dnn"});
-  gt.validate();
-  classical.validate();
-  dnn.validate();
+void PerceptionConfig::validate(const ConfigKey& key) const {
+  requireOneOf(key("segmenter"), segmenter, {"gt", "classical", "dnn"});
+  requireOneOf(key("matcher"), matcher, {"gt", "classical", "dnn"});
+  requireOneOf(key("depth"), depth, {"sensor", "dnn"});
+  requireOneOf(key("traversability"), traversability, {"gt", "geometric", "dnn"});
+  gt.validate(key / "gt");
+  classical.validate(key / "classical");
+  dnn.validate(key / "dnn");
 }
 
 PerceptionConfig perceptionPreset(const std::string& name) {

@@ -30,7 +30,7 @@ class SegmentMatcher {
  public:
   virtual ~SegmentMatcher() = default;
   virtual std::shared_ptr<const FrameFeatures> extract(const Observation& obs, const Segments& segments) const = 0;
-  // At most one target per source segment (spec §6.2). `match_area` (mapping) weights
+  // At most one target per source segment (docs/reference.md §6.2). `match_area` (mapping) weights
   // votes by the area ratio and requires it > 0.5.
   virtual std::vector<SegmentMatch> match(const FrameFeatures& source, const Segments& source_segments,
                                           const FrameFeatures& target, const Segments& target_segments,
@@ -45,7 +45,7 @@ struct PixelMatch {
   Vec2f target;
 };
 
-// Spec §6.2: votes pixel matches into segment matches. A keypoint votes for every
+// docs/reference.md §6.2: votes pixel matches into segment matches. A keypoint votes for every
 // segment containing it (masks may overlap; coordinates truncated to int); each source
 // segment with >= 1 vote takes its best target (first on ties); with match_area the
 // votes are weighted by min(a_i/a_j, a_j/a_i) and that ratio must exceed

@@ -1,5 +1,5 @@
 #pragma once
-// Agent motion of the reference (spec §3.3): move v metres along the current heading,
+// Agent motion of the reference (docs/reference.md §3.3): move v metres along the current heading,
 // change the heading, filter the move through the navmesh (sliding).
 #include "core/geometry.hpp"
 #include "sim/navmesh.hpp"

@@ -15,16 +15,16 @@ namespace fs = std::filesystem;
 
 namespace tango::sim {
 
-void DatasetConfig::validate() const {
-  require(houses >= 1 && houses <= 100000, "dataset.houses = {}: expected in [1, 100000]", houses);
-  require(episodes_per_house >= 1 && episodes_per_house <= 100, "dataset.episodes_per_house = {}: expected in [1, 100]",
-          episodes_per_house);
-  require(max_skipped_houses >= 0, "dataset.max_skipped_houses = {}: expected >= 0", max_skipped_houses);
-  house.validate();
-  mesh_import.validate();
-  navmesh.validate();
-  render.validate();
-  episode.validate();
+void DatasetConfig::validate(const ConfigKey& key) const {
+  require(houses >= 1 && houses <= 100000, "{} = {}: expected in [1, 100000]", key("houses"), houses);
+  require(episodes_per_house >= 1 && episodes_per_house <= 100, "{} = {}: expected in [1, 100]",
+          key("episodes_per_house"), episodes_per_house);
+  require(max_skipped_houses >= 0, "{} = {}: expected >= 0", key("max_skipped_houses"), max_skipped_houses);
+  house.validate(key / "house");
+  mesh_import.validate(key / "mesh_import");
+  navmesh.validate(key / "navmesh");
+  render.validate(key / "render");
+  episode.validate(key / "episode");
 }
 
 std::vector<std::string> makeHouseEpisodes(const fs::path& dir, std::uint64_t house_seed, const std::string& label,

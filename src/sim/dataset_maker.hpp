@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <functional>
 
+#include "core/config_key.hpp"
 #include "sim/dataset.hpp"
 #include "sim/episode.hpp"
 #include "sim/house_generator.hpp"
@@ -30,7 +31,7 @@ struct DatasetConfig {
   NavMeshConfig navmesh;
   RenderConfig render;
   EpisodeConfig episode;
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("houses", houses, "houses in the dataset");

@@ -38,40 +38,40 @@ const char* difficultyName(Difficulty difficulty) {
   return "?";
 }
 
-void EpisodeConfig::validate() const {
+void EpisodeConfig::validate(const ConfigKey& key) const {
   auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
-  require(positive(step_min_m), "episode.step_min_m = {}: expected > 0", step_min_m);
-  require(positive(step_max_m) && step_max_m >= step_min_m, "episode.step_max_m = {}: expected >= step_min_m ({})",
-          step_max_m, step_min_m);
-  require(positive(turn_min_deg) && turn_min_deg < 90.0, "episode.turn_min_deg = {}: expected in (0, 90)",
+  require(positive(step_min_m), "{} = {}: expected > 0", key("step_min_m"), step_min_m);
+  require(positive(step_max_m) && step_max_m >= step_min_m, "{} = {}: expected >= {} ({})", key("step_max_m"),
+          step_max_m, key("step_min_m"), step_min_m);
+  require(positive(turn_min_deg) && turn_min_deg < 90.0, "{} = {}: expected in (0, 90)", key("turn_min_deg"),
           turn_min_deg);
   require(std::isfinite(turn_max_deg) && turn_max_deg >= turn_min_deg && turn_max_deg <= 180.0,
-          "episode.turn_max_deg = {}: expected in [turn_min_deg ({}), 180]", turn_max_deg, turn_min_deg);
-  require(positive(min_start_distance_m), "episode.min_start_distance_m = {}: expected > 0", min_start_distance_m);
+          "{} = {}: expected in [{} ({}), 180]", key("turn_max_deg"), turn_max_deg, key("turn_min_deg"), turn_min_deg);
+  require(positive(min_start_distance_m), "{} = {}: expected > 0", key("min_start_distance_m"), min_start_distance_m);
   require(std::isfinite(max_start_distance_m) && max_start_distance_m >= min_start_distance_m,
-          "episode.max_start_distance_m = {}: expected >= min_start_distance_m ({})", max_start_distance_m,
-          min_start_distance_m);
-  require(min_poses >= 2, "episode.min_poses = {}: expected >= 2", min_poses);
-  require(max_poses >= min_poses && max_poses <= 100000, "episode.max_poses = {}: expected in [min_poses ({}), 1e5]",
-          max_poses, min_poses);
-  require(positive(easy_distance_m), "episode.easy_distance_m = {}: expected > 0", easy_distance_m);
-  require(positive(hard_distance_m), "episode.hard_distance_m = {}: expected > 0", hard_distance_m);
-  require(positive(success_distance_m), "episode.success_distance_m = {}: expected > 0", success_distance_m);
-  require(max_steps >= 1, "episode.max_steps = {}: expected >= 1", max_steps);
-  require(std::isfinite(approach_min_m) && approach_min_m >= 0.0, "episode.approach_min_m = {}: expected >= 0",
+          "{} = {}: expected >= {} ({})", key("max_start_distance_m"), max_start_distance_m,
+          key("min_start_distance_m"), min_start_distance_m);
+  require(min_poses >= 2, "{} = {}: expected >= 2", key("min_poses"), min_poses);
+  require(max_poses >= min_poses && max_poses <= 100000, "{} = {}: expected in [{} ({}), 1e5]", key("max_poses"),
+          max_poses, key("min_poses"), min_poses);
+  require(positive(easy_distance_m), "{} = {}: expected > 0", key("easy_distance_m"), easy_distance_m);
+  require(positive(hard_distance_m), "{} = {}: expected > 0", key("hard_distance_m"), hard_distance_m);
+  require(positive(success_distance_m), "{} = {}: expected > 0", key("success_distance_m"), success_distance_m);
+  require(max_steps >= 1, "{} = {}: expected >= 1", key("max_steps"), max_steps);
+  require(std::isfinite(approach_min_m) && approach_min_m >= 0.0, "{} = {}: expected >= 0", key("approach_min_m"),
           approach_min_m);
-  require(std::isfinite(approach_max_m) && approach_max_m >= approach_min_m,
-          "episode.approach_max_m = {}: expected >= approach_min_m ({})", approach_max_m, approach_min_m);
+  require(std::isfinite(approach_max_m) && approach_max_m >= approach_min_m, "{} = {}: expected >= {} ({})",
+          key("approach_max_m"), approach_max_m, key("approach_min_m"), approach_min_m);
   require(std::isfinite(min_goal_fraction) && min_goal_fraction >= 0.0 && min_goal_fraction <= 1.0,
-          "episode.min_goal_fraction = {}: expected in [0, 1]", min_goal_fraction);
+          "{} = {}: expected in [0, 1]", key("min_goal_fraction"), min_goal_fraction);
   require(std::isfinite(alt_goal_tail_fraction) && alt_goal_tail_fraction > 0.0 && alt_goal_tail_fraction <= 1.0,
-          "episode.alt_goal_tail_fraction = {}: expected in (0, 1]", alt_goal_tail_fraction);
+          "{} = {}: expected in (0, 1]", key("alt_goal_tail_fraction"), alt_goal_tail_fraction);
   require(std::isfinite(alt_goal_min_fraction) && alt_goal_min_fraction >= 0.0 && alt_goal_min_fraction <= 1.0,
-          "episode.alt_goal_min_fraction = {}: expected in [0, 1]", alt_goal_min_fraction);
-  require(max_goal_tries >= 1, "episode.max_goal_tries = {}: expected >= 1", max_goal_tries);
-  require(max_start_tries >= 1, "episode.max_start_tries = {}: expected >= 1", max_start_tries);
-  teach_camera.validate();
-  robot_camera.validate();
+          "{} = {}: expected in [0, 1]", key("alt_goal_min_fraction"), alt_goal_min_fraction);
+  require(max_goal_tries >= 1, "{} = {}: expected >= 1", key("max_goal_tries"), max_goal_tries);
+  require(max_start_tries >= 1, "{} = {}: expected >= 1", key("max_start_tries"), max_start_tries);
+  teach_camera.validate(key / "teach_camera");
+  robot_camera.validate(key / "robot_camera");
 }
 
 std::string SceneRef::describe() const {

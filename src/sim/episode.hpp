@@ -1,5 +1,5 @@
 #pragma once
-// Episodes of the teach-and-repeat benchmark (spec §2, §3.4, §3.5, §14.1): a teach run of
+// Episodes of the teach-and-repeat benchmark (docs/reference.md §2, §3.4, §3.5, §14.1): a teach run of
 // discrete poses that ends in front of a goal object, the start pose per difficulty and the
 // success rule. This header holds plain data and pure functions (discretising a path into
 // teach poses, choosing start indices); generating episodes in a scene is in
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/camera.hpp"
+#include "core/config_key.hpp"
 #include "core/geometry.hpp"
 #include "sim/house_generator.hpp"
 #include "sim/mesh_import.hpp"
@@ -19,7 +20,7 @@
 
 namespace tango::sim {
 
-// Start difficulty (spec §3.5): the teach pose closest to 3 m (easy) or 5 m (hard)
+// Start difficulty (docs/reference.md §3.5): the teach pose closest to 3 m (easy) or 5 m (hard)
 // geodesic from the goal, or the teach start (full).
 enum class Difficulty { kEasy, kHard, kFull };
 // "easy" | "hard" | "full"; tango::Error naming the value otherwise.
@@ -48,7 +49,7 @@ struct EpisodeConfig {
   int max_start_tries = 200;            // random starts tried per goal
   CameraConfig teach_camera{.height_m = 1.31};  // teach images (reference maps: 1.31 m)
   CameraConfig robot_camera{};                  // the robot's camera at evaluation (0.4 m)
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("step_max_m", step_max_m, "longest forward move of a teach run, metres");
@@ -101,7 +102,7 @@ struct SceneRef {
 // them against the scenes root first (resolvedAgainst).
 Scene loadScene(const SceneRef& ref);
 
-// A seen-but-unvisited instance of the teach run (spec §14.1) for the alt-goal task.
+// A seen-but-unvisited instance of the teach run (docs/reference.md §14.1) for the alt-goal task.
 struct AltGoal {
   std::uint32_t instance_id = 0;
   std::string category;
@@ -140,7 +141,7 @@ struct Episode {
   void validate() const;
 };
 
-// Yaw (spec frame: 0 faces -z, positive turns left) that faces from `from` to `to` in xz.
+// Yaw (docs/reference.md §0 frame: 0 faces -z, positive turns left) that faces from `from` to `to` in xz.
 double yawTowards(const Vec3d& from, const Vec3d& to);
 
 // True when the agent can walk straight from a to b (no boundary in between).
@@ -165,7 +166,7 @@ std::vector<Pose> discretiseTeachPath(const std::vector<Vec3d>& corners, const V
                                       const EpisodeConfig& config);
 
 // argmin_i (d_i - target_m)^2, first index on ties; non-finite distances are skipped
-// (spec §3.5). tango::Error if no distance is finite.
+// (docs/reference.md §3.5). tango::Error if no distance is finite.
 int closestStartIndex(const std::vector<double>& geodesic_m, double target_m);
 
 // Start states for all difficulties from per-pose distances (full = index 0).

@@ -81,7 +81,7 @@ std::optional<Episode> tryStart(const EpisodeSceneContext& ctx, const Vec3d& app
   return e;
 }
 
-// Goal categories of the reference episode set (spec §2.1: chair 47, plant 20, bed 13, sofa 11,
+// Goal categories of the reference episode set (docs/reference.md §2.1: chair 47, plant 20, bed 13, sofa 11,
 // tv_monitor 10, toilet 7 of 108; table is ours and rare).
 double categoryWeight(const std::string& category) {
   static const std::map<std::string, double> k{{"chair", 47}, {"plant", 20},     {"bed", 13}, {"sofa", 11},

@@ -1,5 +1,5 @@
 #pragma once
-// Generating episodes in a scene (spec §2.1, §3.4, §3.5, §14.1). For each episode:
+// Generating episodes in a scene (docs/reference.md §2.1, §3.4, §3.5, §14.1). For each episode:
 //  1. a goal instance of a goal category (goalCategories()), not used by an earlier episode
 //     of the scene, in a seeded random order weighted towards the reference set's category
 //     frequencies (chair 47 %, plant 20 %, bed, sofa, tv_monitor, toilet; table rare);
@@ -55,7 +55,7 @@ bool settleOnNavMesh(const NavMesh& navmesh, std::vector<Pose>& poses);
 // Renders the teach images (teach camera), depth quantised to millimetres as stored on disk.
 std::vector<Observation> renderTeachRun(const Renderer& renderer, const Episode& episode);
 
-// The seen-but-unvisited alt goal (spec §14.1): over the instances covering at least
+// The seen-but-unvisited alt goal (docs/reference.md §14.1): over the instances covering at least
 // alt_goal_min_fraction of a teach image in the last alt_goal_tail_fraction of the run (not
 // the goal, walls, ceilings or traversable categories) whose AABB centre at the mean teach
 // height snaps to a navmesh point reachable from the goal, the (instance, image) maximising
@@ -68,7 +68,7 @@ std::optional<AltGoal> selectAltGoal(const Scene& scene, const NavMesh& navmesh,
 // and reaches the goal position: catches an episode used with the wrong scene or edited by hand.
 void checkEpisodeInScene(const Episode& episode, const NavMesh& navmesh);
 
-// Success rule (spec §3.4): geodesic from `position` to the goal position (the last teach
+// Success rule (docs/reference.md §3.4): geodesic from `position` to the goal position (the last teach
 // pose) <= episode.success_distance_m. Evaluation checks it before every step, for at most
 // episode.max_steps steps.
 double geodesicToGoal(const NavMesh& navmesh, const Vec3d& position, const Episode& episode);

@@ -7,7 +7,7 @@
 // Reference episodes keep their teach poses exactly (positions as stored, yaw of each
 // rotation); the goal instance and category come from the folder name; the per-pose
 // geodesics to the goal (the last pose) are measured on tango's navmesh of the scene, goal
-// to pose as the reference does, and the starts follow its rule (spec §3.5, assignStarts).
+// to pose as the reference does, and the starts follow its rule (docs/reference.md §3.5, assignStarts).
 // Habitat episodes get a teach run: the agent's start pose, in-place turns onto its
 // shortest navmesh path to the nearest goal point (a goal's view points, else its
 // position), that path discretised as generated teach runs are (discretiseTeachPath),

@@ -19,18 +19,18 @@ using house::Placed;
 using house::Rect;
 using house::RoomType;
 
-void HouseConfig::validate() const {
-  require(min_rooms >= 1 && min_rooms <= 12, "house.min_rooms = {}: expected in [1, 12]", min_rooms);
-  require(max_rooms >= min_rooms && max_rooms <= 12, "house.max_rooms = {}: expected in [min_rooms = {}, 12]",
-          max_rooms, min_rooms);
+void HouseConfig::validate(const ConfigKey& key) const {
+  require(min_rooms >= 1 && min_rooms <= 12, "{} = {}: expected in [1, 12]", key("min_rooms"), min_rooms);
+  require(max_rooms >= min_rooms && max_rooms <= 12, "{} = {}: expected in [{} = {}, 12]", key("max_rooms"), max_rooms,
+          key("min_rooms"), min_rooms);
   require(std::isfinite(ceiling_height_m) && ceiling_height_m >= 2.3 && ceiling_height_m <= 5.0,
-          "house.ceiling_height_m = {}: expected in [2.3, 5]", ceiling_height_m);
-  require(std::isfinite(door_width_m) && door_width_m >= 0.6 && door_width_m <= 1.6,
-          "house.door_width_m = {}: expected in [0.6, 1.6]", door_width_m);
-  require(std::isfinite(rug_probability) && rug_probability >= 0 && rug_probability <= 1,
-          "house.rug_probability = {}: expected in [0, 1]", rug_probability);
+          "{} = {}: expected in [2.3, 5]", key("ceiling_height_m"), ceiling_height_m);
+  require(std::isfinite(door_width_m) && door_width_m >= 0.6 && door_width_m <= 1.6, "{} = {}: expected in [0.6, 1.6]",
+          key("door_width_m"), door_width_m);
+  require(std::isfinite(rug_probability) && rug_probability >= 0 && rug_probability <= 1, "{} = {}: expected in [0, 1]",
+          key("rug_probability"), rug_probability);
   require(std::isfinite(free_standing_fraction) && free_standing_fraction >= 0 && free_standing_fraction <= 1,
-          "house.free_standing_fraction = {}: expected in [0, 1]", free_standing_fraction);
+          "{} = {}: expected in [0, 1]", key("free_standing_fraction"), free_standing_fraction);
 }
 
 namespace {

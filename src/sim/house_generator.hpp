@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/config_key.hpp"
 #include "sim/scene.hpp"
 
 namespace tango::sim {
@@ -15,7 +16,7 @@ struct HouseConfig {
   double door_width_m = 0.9;
   double rug_probability = 0.4;         // per room
   double free_standing_fraction = 0.3;  // of furniture placed in open floor
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("min_rooms", min_rooms, "fewest rooms");

@@ -98,7 +98,7 @@ struct JsonReader {
     const auto& v = object(j, key, path);
     try {
       applyJson(fieldsOf(out), v, origin + " [" + path + "]");
-      out.validate();
+      out.validate(ConfigKey(path));
     } catch (const Error& err) {
       if (std::string(err.what()).find(origin) == 0) throw;
       fail("{} [{}]: {}", origin, path, err.what());

@@ -61,12 +61,12 @@ bool isGeneratedName(const std::string& name, const fs::path& file) {
 
 }  // namespace
 
-void MeshImportOptions::validate() const {
-  require(std::isfinite(unit_scale) && unit_scale > 0.0, "mesh_import.unit_scale = {}: expected > 0", unit_scale);
-  require(up_axis == "y" || up_axis == "z", "mesh_import.up_axis = '{}': expected y or z", up_axis);
-  require(std::isfinite(timeout_s) && timeout_s > 0.0, "mesh_import.timeout_s = {}: expected > 0", timeout_s);
-  require(std::isfinite(semantic_max_distance_m) && semantic_max_distance_m > 0.0,
-          "mesh_import.semantic_max_distance_m = {}: expected > 0", semantic_max_distance_m);
+void MeshImportOptions::validate(const ConfigKey& key) const {
+  require(std::isfinite(unit_scale) && unit_scale > 0.0, "{} = {}: expected > 0", key("unit_scale"), unit_scale);
+  require(up_axis == "y" || up_axis == "z", "{} = '{}': expected y or z", key("up_axis"), up_axis);
+  require(std::isfinite(timeout_s) && timeout_s > 0.0, "{} = {}: expected > 0", key("timeout_s"), timeout_s);
+  require(std::isfinite(semantic_max_distance_m) && semantic_max_distance_m > 0.0, "{} = {}: expected > 0",
+          key("semantic_max_distance_m"), semantic_max_distance_m);
 }
 
 const std::vector<std::string>& supportedMeshExtensions() {

@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "core/config_key.hpp"
 #include "sim/scene.hpp"
 
 namespace tango::sim {
@@ -47,7 +48,7 @@ struct MeshImportOptions {
   double timeout_s = 600.0;             // the parser (a child process) is stopped after this long
   double semantic_max_distance_m = 0.1; // HM3D: render triangles farther than this from the semantic
                                         // mesh get the 'unknown' instance
-  void validate() const;                // throws tango::Error naming the bad field
+  void validate(const ConfigKey& key = {}) const;  // throws tango::Error naming the bad field
   template <class V>
   void visit(V&& v) {
     v("unit_scale", unit_scale, "metres per file unit");

@@ -206,7 +206,7 @@ StepResult NavMesh::tryStep(const Vec3d& from, const Vec3d& to) const {
   StepResult result{from, false};
   auto finish = [&](const Vec3d& end) {
     result.position = end;
-    result.collided = (end - from).squaredNorm() + 1e-5 < (to - from).squaredNorm();  // spec §3.3
+    result.collided = (end - from).squaredNorm() + 1e-5 < (to - from).squaredNorm();  // docs/reference.md §3.3
     return result;
   };
   auto ws = impl_->pool->acquire();

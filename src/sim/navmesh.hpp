@@ -16,10 +16,11 @@
 // polygon within ±2 m in x and z and ±4 m in y.
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <opencv2/core/mat.hpp>
+#include <optional>
 #include <vector>
 
+#include "core/config_key.hpp"
 #include "core/geometry.hpp"
 #include "sim/scene.hpp"
 
@@ -43,7 +44,7 @@ struct NavMeshConfig {
   bool filter_low_hanging_obstacles = true;
   bool filter_ledge_spans = true;
   bool filter_walkable_low_height_spans = true;
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("agent_radius_m", agent_radius_m, "agent radius, metres");
@@ -67,7 +68,7 @@ struct NavMeshConfig {
 
 struct StepResult {
   Vec3d position;         // where the agent ends up (slid along boundaries)
-  bool collided = false;  // moved less than intended: |end-start|² + 1e-5 < |target-start|² (spec §3.3)
+  bool collided = false;  // moved less than intended: |end-start|² + 1e-5 < |target-start|² (docs/reference.md §3.3)
 };
 
 class NavMesh {

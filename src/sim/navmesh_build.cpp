@@ -13,28 +13,32 @@
 
 namespace tango::sim {
 
-void NavMeshConfig::validate() const {
+void NavMeshConfig::validate(const ConfigKey& key) const {
   auto finite_in = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
-  require(finite_in(agent_radius_m, 0.0, 10.0), "navmesh.agent_radius_m = {}: expected in [0, 10]", agent_radius_m);
-  require(finite_in(agent_height_m, 1e-3, 100.0), "navmesh.agent_height_m = {}: expected in (0, 100]", agent_height_m);
-  require(finite_in(agent_max_climb_m, 0.0, 100.0), "navmesh.agent_max_climb_m = {}: expected in [0, 100]",
+  require(finite_in(agent_radius_m, 0.0, 10.0), "{} = {}: expected in [0, 10]", key("agent_radius_m"), agent_radius_m);
+  require(finite_in(agent_height_m, 1e-3, 100.0), "{} = {}: expected in (0, 100]", key("agent_height_m"),
+          agent_height_m);
+  require(finite_in(agent_max_climb_m, 0.0, 100.0), "{} = {}: expected in [0, 100]", key("agent_max_climb_m"),
           agent_max_climb_m);
-  require(finite_in(agent_max_slope_deg, 0.0, 89.9), "navmesh.agent_max_slope_deg = {}: expected in [0, 90)",
+  require(finite_in(agent_max_slope_deg, 0.0, 89.9), "{} = {}: expected in [0, 90)", key("agent_max_slope_deg"),
           agent_max_slope_deg);
-  require(finite_in(cell_size_m, 1e-3, 10.0), "navmesh.cell_size_m = {}: expected in [0.001, 10]", cell_size_m);
-  require(finite_in(cell_height_m, 1e-3, 10.0), "navmesh.cell_height_m = {}: expected in [0.001, 10]", cell_height_m);
-  require(finite_in(region_min_size, 0.0, 1e4), "navmesh.region_min_size = {}: expected in [0, 10000]",
+  require(finite_in(cell_size_m, 1e-3, 10.0), "{} = {}: expected in [0.001, 10]", key("cell_size_m"), cell_size_m);
+  require(finite_in(cell_height_m, 1e-3, 10.0), "{} = {}: expected in [0.001, 10]", key("cell_height_m"),
+          cell_height_m);
+  require(finite_in(region_min_size, 0.0, 1e4), "{} = {}: expected in [0, 10000]", key("region_min_size"),
           region_min_size);
-  require(finite_in(region_merge_size, 0.0, 1e4), "navmesh.region_merge_size = {}: expected in [0, 10000]",
+  require(finite_in(region_merge_size, 0.0, 1e4), "{} = {}: expected in [0, 10000]", key("region_merge_size"),
           region_merge_size);
-  require(finite_in(edge_max_len_m, 0.0, 1e4), "navmesh.edge_max_len_m = {}: expected in [0, 10000]", edge_max_len_m);
-  require(finite_in(edge_max_error, 0.1, 100.0), "navmesh.edge_max_error = {}: expected in [0.1, 100]", edge_max_error);
-  require(verts_per_poly >= 3 && verts_per_poly <= DT_VERTS_PER_POLYGON,
-          "navmesh.verts_per_poly = {}: expected in [3, {}]", verts_per_poly, DT_VERTS_PER_POLYGON);
-  require(finite_in(detail_sample_dist, 0.0, 1e4), "navmesh.detail_sample_dist = {}: expected in [0, 10000]",
+  require(finite_in(edge_max_len_m, 0.0, 1e4), "{} = {}: expected in [0, 10000]", key("edge_max_len_m"),
+          edge_max_len_m);
+  require(finite_in(edge_max_error, 0.1, 100.0), "{} = {}: expected in [0.1, 100]", key("edge_max_error"),
+          edge_max_error);
+  require(verts_per_poly >= 3 && verts_per_poly <= DT_VERTS_PER_POLYGON, "{} = {}: expected in [3, {}]",
+          key("verts_per_poly"), verts_per_poly, DT_VERTS_PER_POLYGON);
+  require(finite_in(detail_sample_dist, 0.0, 1e4), "{} = {}: expected in [0, 10000]", key("detail_sample_dist"),
           detail_sample_dist);
-  require(finite_in(detail_sample_max_error, 0.0, 1e4), "navmesh.detail_sample_max_error = {}: expected in [0, 10000]",
-          detail_sample_max_error);
+  require(finite_in(detail_sample_max_error, 0.0, 1e4), "{} = {}: expected in [0, 10000]",
+          key("detail_sample_max_error"), detail_sample_max_error);
 }
 
 namespace detail {

@@ -60,9 +60,11 @@ void allocate(cv::Mat& m, int rows, int cols, int type) {
 
 }  // namespace
 
-void RenderConfig::validate() const {
-  require(std::isfinite(ambient) && ambient >= 0 && ambient <= 1, "render.ambient = {}: expected in [0, 1]", ambient);
-  require(std::isfinite(diffuse) && diffuse >= 0 && diffuse <= 1, "render.diffuse = {}: expected in [0, 1]", diffuse);
+void RenderConfig::validate(const ConfigKey& key) const {
+  require(std::isfinite(ambient) && ambient >= 0 && ambient <= 1, "{} = {}: expected in [0, 1]", key("ambient"),
+          ambient);
+  require(std::isfinite(diffuse) && diffuse >= 0 && diffuse <= 1, "{} = {}: expected in [0, 1]", key("diffuse"),
+          diffuse);
 }
 
 struct Renderer::Impl {

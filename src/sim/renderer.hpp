@@ -20,6 +20,7 @@
 #include <memory>
 
 #include "core/camera.hpp"
+#include "core/config_key.hpp"
 #include "core/observation.hpp"
 #include "sim/scene.hpp"
 
@@ -30,7 +31,7 @@ struct RenderConfig {
   double diffuse = 0.65;        // Lambert fraction of a fixed sky light from above (view independent)
   bool cull_back_faces = true;  // skip triangles seen from behind (their winding is clockwise)
   bool cluster_culling = true;  // cull clusters of triangles (false: whole instances only; same images, slower)
-  void validate() const;        // tango::Error unless ambient, diffuse in [0, 1]
+  void validate(const ConfigKey& key = {}) const;  // tango::Error unless ambient, diffuse in [0, 1]
   template <class V>
   void visit(V&& v) {
     v("ambient", ambient, "ambient light fraction in [0, 1]");

@@ -112,7 +112,7 @@ void Scene::validate() const {
 }
 
 const std::vector<std::string>& traversableCategories() {
-  // ORN main.py list (spec §3.6); ceilings are not traversable here.
+  // ORN main.py list (docs/reference.md §3.6); ceilings are not traversable here.
   static const std::vector<std::string> k{"floor",  "flooring",     "floor mat", "floor vent", "carpet", "mat",
                                           "rug",    "doormat",      "shower floor", "pavement", "ground", "tiles"};
   return k;

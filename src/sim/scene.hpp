@@ -63,7 +63,7 @@ struct Scene {
   void validate() const;
 };
 
-// Category lists of the reference (spec §3.6).
+// Category lists of the reference (docs/reference.md §3.6).
 const std::vector<std::string>& traversableCategories();  // floor, rug, carpet, ...
 const std::vector<std::string>& badGoalCategories();      // ceiling, ceiling lower
 const std::vector<std::string>& goalCategories();         // chair, sofa, bed, toilet, tv_monitor, plant, table, ...

@@ -46,12 +46,12 @@ Rgb blend(const Rgb& a, const Rgb& b, double t) {
 
 }  // namespace
 
-void TopDownOptions::validate() const {
+void TopDownOptions::validate(const ConfigKey& key) const {
   require(std::isfinite(metres_per_pixel) && metres_per_pixel >= 0.001 && metres_per_pixel <= 10.0,
-          "top_down.metres_per_pixel = {}: expected in [0.001, 10]", metres_per_pixel);
-  require(std::isfinite(margin_m) && margin_m >= 0.0 && margin_m <= 100.0, "top_down.margin_m = {}: expected in [0, 100]",
-          margin_m);
-  require(std::isfinite(max_height_m), "top_down.max_height_m = {}: expected finite", max_height_m);
+          "{} = {}: expected in [0.001, 10]", key("metres_per_pixel"), metres_per_pixel);
+  require(std::isfinite(margin_m) && margin_m >= 0.0 && margin_m <= 100.0, "{} = {}: expected in [0, 100]",
+          key("margin_m"), margin_m);
+  require(std::isfinite(max_height_m), "{} = {}: expected finite", key("max_height_m"), max_height_m);
 }
 
 TopDownFrame TopDownFrame::around(const Eigen::AlignedBox3f& box, double margin_m, double metres_per_pixel) {

@@ -5,6 +5,7 @@
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
+#include "core/config_key.hpp"
 #include "core/geometry.hpp"
 #include "sim/episode.hpp"
 #include "sim/navmesh.hpp"
@@ -17,7 +18,7 @@ struct TopDownOptions {
   double metres_per_pixel = 0.03;  // image scale
   double margin_m = 0.5;           // border around the scene bounds
   double max_height_m = 2.0;       // geometry above this is cut (ceilings)
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("metres_per_pixel", metres_per_pixel, "image scale, metres per pixel");

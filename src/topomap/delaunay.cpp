@@ -52,7 +52,7 @@ std::vector<std::pair<int, int>> delaunayEdges(const std::vector<Vec2f>& points)
   for (int i = 0; i < n; ++i)
     require(points[i].allFinite(), "delaunay: point {} ({}, {}) is not finite", i, points[i].x(), points[i].y());
   Edges edges;
-  if (n <= 3) {  // spec §7.3: complete graph on <= 3 segments
+  if (n <= 3) {  // docs/reference.md §7.3: complete graph on <= 3 segments
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j) edges.emplace_back(i, j);
     return edges;

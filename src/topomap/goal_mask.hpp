@@ -1,7 +1,7 @@
 #pragma once
-// The goal mask both controllers consume (spec §9.4): a per-pixel path length for the
+// The goal mask both controllers consume (docs/reference.md §9.4): a per-pixel path length for the
 // current view and per-segment (cost, centroid) lists. Values >= kUnknownCost (99)
-// mean "no valid goal cost" (spec §0).
+// mean "no valid goal cost" (docs/reference.md §0).
 #include <cstdint>
 #include <opencv2/core/mat.hpp>
 #include <span>
@@ -14,7 +14,7 @@
 namespace tango::topomap {
 
 inline constexpr float kUnknownCost = 99.f;    // no valid goal cost (unreachable, invalid, ceilings)
-inline constexpr float kUnmatchedCost = 100.f;  // query segment without a map match (spec §9.4 `max_pl`)
+inline constexpr float kUnmatchedCost = 100.f;  // query segment without a map match (docs/reference.md §9.4 `max_pl`)
 
 // A costed region of the current view: a query segment, or a visible instance for the
 // ground-truth sources. RoboHop and the TANGO fallback steer towards these.
@@ -22,7 +22,7 @@ struct SegmentCost {
   int segment = -1;               // index in the query Segments (-1 if none)
   std::uint32_t instance_id = 0;  // simulator instance (gt sources), else 0
   float cost = kUnmatchedCost;    // path length
-  Vec2f centroid{0.f, 0.f};       // integer-truncated mean pixel (x = col, y = row), spec §9.4 step 6
+  Vec2f centroid{0.f, 0.f};       // integer-truncated mean pixel (x = col, y = row), docs/reference.md §9.4 step 6
 };
 
 struct GoalMask {
@@ -41,9 +41,9 @@ float costOfDistance(int distance);
 void paintSegmentCosts(const perception::Segments& segments, std::span<const float> costs, float background,
                        cv::Mat& out);
 
-// Spec §9.4: per query segment the minimum path length over its matched map nodes
+// docs/reference.md §9.4: per query segment the minimum path length over its matched map nodes
 // (kUnmatchedCost if unmatched), painted over the view. This takes the true minimum;
-// the reference's argmax trick can assign another pair's value (spec §18.12). If
+// the reference's argmax trick can assign another pair's value (docs/reference.md §18.12). If
 // `lost`, every cost is kUnmatchedCost.
 GoalMask topologicalGoalMask(const perception::Segments& query, std::span<const NodeMatch> matches,
                              const GlobalPlanner& planner, bool lost);

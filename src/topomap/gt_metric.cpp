@@ -8,13 +8,13 @@
 
 namespace tango::topomap {
 
-void GtMetricConfig::validate() const {
-  require(samples_per_instance >= 1 && samples_per_instance <= 10000,
-          "gt_metric.samples_per_instance = {}: expected 1..10000", samples_per_instance);
+void GtMetricConfig::validate(const ConfigKey& key) const {
+  require(samples_per_instance >= 1 && samples_per_instance <= 10000, "{} = {}: expected 1..10000",
+          key("samples_per_instance"), samples_per_instance);
   require(std::isfinite(min_area_fraction) && min_area_fraction >= 0 && min_area_fraction < 1,
-          "gt_metric.min_area_fraction = {}: expected a fraction in [0, 1)", min_area_fraction);
-  require(std::isfinite(closer_tolerance_m) && closer_tolerance_m >= 0,
-          "gt_metric.closer_tolerance_m = {}: expected >= 0", closer_tolerance_m);
+          "{} = {}: expected a fraction in [0, 1)", key("min_area_fraction"), min_area_fraction);
+  require(std::isfinite(closer_tolerance_m) && closer_tolerance_m >= 0, "{} = {}: expected >= 0",
+          key("closer_tolerance_m"), closer_tolerance_m);
 }
 
 namespace {
@@ -45,7 +45,7 @@ std::vector<InstanceCost> gtMetricInstanceCosts(const GtMetricView& view, const 
     const auto* row = view.instances.ptr<std::int32_t>(r);
     for (int c = 0; c < cols; ++c) ++inst[row[c]].area;
   }
-  // Spec §10.1 step 1: ranks floor(linspace(0, n-1, k)), duplicates allowed.
+  // docs/reference.md §10.1 step 1: ranks floor(linspace(0, n-1, k)), duplicates allowed.
   const int k = config.samples_per_instance;
   for (auto& [id, s] : inst)
     for (int i = 0; i < k; ++i)

@@ -1,5 +1,5 @@
 #pragma once
-// `gt-metric` goal source (spec §10.1): every visible instance costs the simulator
+// `gt-metric` goal source (docs/reference.md §10.1): every visible instance costs the simulator
 // geodesic distance from its navigable surroundings to the goal position. The maths is
 // a free function on callbacks (snap a point to the navmesh, geodesic to the goal), so
 // it is testable without a navmesh; gtMetricGoalMask(..., NavMesh, goal) binds them.
@@ -12,24 +12,25 @@
 #include <vector>
 
 #include "core/camera.hpp"
+#include "core/config_key.hpp"
 #include "sim/navmesh.hpp"
 #include "topomap/goal_mask.hpp"
 
 namespace tango::topomap {
 
 struct GtMetricConfig {
-  int samples_per_instance = 20;     // pixels sampled per instance (spec §10.1 step 1)
+  int samples_per_instance = 20;     // pixels sampled per instance (docs/reference.md §10.1 step 1)
   double min_area_fraction = 0.001;  // instances of <= ceil(fraction·H·W) px cost 99
   // A sample is kept when its snapped point is closer to the agent than the surface
-  // point (spec §10.1 step 5) up to this slack, so points already on the navmesh (the
+  // point (docs/reference.md §10.1 step 5) up to this slack, so points already on the navmesh (the
   // floor, snapped onto themselves) pass; the reference's strict test rejects them.
   double closer_tolerance_m = 1e-3;
   // Categories that are never goals: their instances cost 99 (the caller turns them into
   // GtMetricView::excluded_ids). The reference sets ceilings to 99 only in gt-topological
-  // (spec §10.2) and lets floors be goals; see docs/results.md for why floors are
+  // (docs/reference.md §10.2) and lets floors be goals; see docs/results.md for why floors are
   // excluded by default here.
   std::vector<std::string> excluded_categories{"ceiling", "ceiling lower"};
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("samples_per_instance", samples_per_instance, "pixels sampled per instance");
@@ -59,10 +60,10 @@ struct InstanceCost {
   float cost = kUnknownCost;
 };
 
-// Cost of every instance id in the view (ascending id, 0 included), spec §10.1 steps
+// Cost of every instance id in the view (ascending id, 0 included), docs/reference.md §10.1 steps
 // 1-7. Samples without valid depth are skipped (the reference unprojects them to the
 // camera centre). The world point uses the camera pose given (the reference uses the
-// agent base without the camera height, spec §18.19: pass worldFromCamera(pose, 0) to
+// agent base without the camera height, docs/reference.md §18.19: pass worldFromCamera(pose, 0) to
 // reproduce it). tango::Error on bad sizes or types.
 std::vector<InstanceCost> gtMetricInstanceCosts(const GtMetricView& view, const SnapFn& snap,
                                                 const GeodesicToGoalFn& geodesic, const GtMetricConfig& config = {});

@@ -1,5 +1,5 @@
 #pragma once
-// `gt-topological` goal source (spec §10.2): the map built from simulator instance ids,
+// `gt-topological` goal source (docs/reference.md §10.2): the map built from simulator instance ids,
 // planning over its object graph, and the current view associated with the map by
 // instance id (no localiser): an instance costs the minimum path length over the map
 // nodes that show it.
@@ -16,7 +16,7 @@ namespace tango::topomap {
 
 class GtTopologicalGoal {
  public:
-  // Goal node = the last node showing `goal_instance_id` (spec §10.2); single-source
+  // Goal node = the last node showing `goal_instance_id` (docs/reference.md §10.2); single-source
   // path lengths from it. `bad_goal_ids` (ceilings) always cost kUnknownCost.
   // tango::Error if no node shows the goal instance.
   GtTopologicalGoal(const ObjectGraph& graph, std::uint32_t goal_instance_id,

@@ -6,14 +6,14 @@
 
 namespace tango::topomap {
 
-void LocalizerConfig::validate() const {
-  require(loc_radius >= 1, "localizer.loc_radius = {}: expected >= 1", loc_radius);
-  require(reloc_rad_add >= 0, "localizer.reloc_rad_add = {}: expected >= 0", reloc_rad_add);
-  require(reloc_rad_max >= loc_radius, "localizer.reloc_rad_max = {}: expected >= loc_radius ({})", reloc_rad_max,
-          loc_radius);
-  require(subsample_ref >= 1, "localizer.subsample_ref = {}: expected >= 1", subsample_ref);
-  require(min_num_matches >= 0, "localizer.min_num_matches = {}: expected >= 0", min_num_matches);
-  require(history_size >= 1, "localizer.history_size = {}: expected >= 1", history_size);
+void LocalizerConfig::validate(const ConfigKey& key) const {
+  require(loc_radius >= 1, "{} = {}: expected >= 1", key("loc_radius"), loc_radius);
+  require(reloc_rad_add >= 0, "{} = {}: expected >= 0", key("reloc_rad_add"), reloc_rad_add);
+  require(reloc_rad_max >= loc_radius, "{} = {}: expected >= {} ({})", key("reloc_rad_max"), reloc_rad_max,
+          key("loc_radius"), loc_radius);
+  require(subsample_ref >= 1, "{} = {}: expected >= 1", key("subsample_ref"), subsample_ref);
+  require(min_num_matches >= 0, "{} = {}: expected >= 0", key("min_num_matches"), min_num_matches);
+  require(history_size >= 1, "{} = {}: expected >= 1", key("history_size"), history_size);
 }
 
 std::vector<std::shared_ptr<const perception::FrameFeatures>> extractMapFeatures(
@@ -57,7 +57,7 @@ void Localizer::matchWindow(const perception::FrameFeatures& query, const percep
     if (searched_[i]) continue;
     searched_[i] = 1;
     const int first = map_->graph.firstNode(i);
-    // match_area = False for localisation (spec §6.2, goal_gen.match_area).
+    // match_area = False for localisation (docs/reference.md §6.2, goal_gen.match_area).
     for (const auto& m : matcher_->match(query, segments, *features_[i], map_->segments[i], false))
       if (m.target >= 0 && m.target < map_->graph.nodeCountOf(i)) out.push_back({m.source, first + m.target});
   }
@@ -66,7 +66,7 @@ void Localizer::matchWindow(const perception::FrameFeatures& query, const percep
 LocalizeResult Localizer::localize(const perception::FrameFeatures& query, const perception::Segments& segments) {
   LocalizeResult result;
   result.image = estimate_;
-  if (segments.empty()) {  // spec §8.2 step 7: the reference leaves None and crashes later
+  if (segments.empty()) {  // docs/reference.md §8.2 step 7: the reference leaves None and crashes later
     result.status = LocalizeStatus::kNoSegments;
     return result;
   }
@@ -80,7 +80,7 @@ LocalizeResult Localizer::localize(const perception::FrameFeatures& query, const
   if (!search_all_) window(2 * config_.loc_radius, lb, ub);
   matchWindow(query, segments, lb, ub, result.matches);
   result.status = LocalizeStatus::kLocalized;
-  // Relocalisation (spec §8.2 step 6, with the reference's crash fixed, §18.13): widen
+  // Relocalisation (docs/reference.md §8.2 step 6, with the reference's crash fixed, §18.13): widen
   // until matched, the window stops growing, or the radius limit is reached.
   int diameter = 2 * config_.loc_radius;
   while (static_cast<int>(result.matches.size()) <= config_.min_num_matches && !search_all_ &&

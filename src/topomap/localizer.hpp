@@ -1,5 +1,5 @@
 #pragma once
-// Localisation against the map (spec §8): match the query's segments to the map images
+// Localisation against the map (docs/reference.md §8): match the query's segments to the map images
 // in a temporal window around the previous estimate; the estimate is the most common
 // image among the matched nodes of the last `history_size` steps. Lost steps widen the
 // window (relocalisation); when still lost the previous estimate is kept and reported.
@@ -8,19 +8,20 @@
 #include <optional>
 #include <vector>
 
+#include "core/config_key.hpp"
 #include "perception/segment_matcher.hpp"
 #include "topomap/topo_map.hpp"
 
 namespace tango::topomap {
 
 struct LocalizerConfig {
-  int loc_radius = 4;       // window diameter = 2·loc_radius images (spec §8.1)
+  int loc_radius = 4;       // window diameter = 2·loc_radius images (docs/reference.md §8.1)
   int reloc_rad_add = 2;    // each relocalisation grows the radius by this
   int reloc_rad_max = 15;   // ... up to this radius
   int subsample_ref = 1;    // stride over the window's images
   int min_num_matches = 0;  // lost ⇔ matched pairs <= this
   int history_size = 8;     // steps of matched nodes in the mode vote
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("loc_radius", loc_radius, "localisation window radius, images");
@@ -59,7 +60,7 @@ std::vector<std::shared_ptr<const perception::FrameFeatures>> extractMapFeatures
 
 class Localizer {
  public:
-  // Keeps references to map and matcher. `goal_image` caps the window (spec §8.1);
+  // Keeps references to map and matcher. `goal_image` caps the window (docs/reference.md §8.1);
   // `start_image` (the start pose's nearest teach image) seeds the first window, else
   // the first successful step searches the whole map up to the goal.
   Localizer(const TopoMap& map, const perception::SegmentMatcher& matcher,

@@ -5,8 +5,8 @@
 
 namespace tango::topomap {
 
-void MapBuildConfig::validate() const {
-  require(window >= 1 && window <= 1000, "map.window = {}: expected 1..1000 images", window);
+void MapBuildConfig::validate(const ConfigKey& key) const {
+  require(window >= 1 && window <= 1000, "{} = {}: expected 1..1000 images", key("window"), window);
 }
 
 std::vector<MapEdge> intraImageEdges(const perception::Segments& segments, int first_node) {
@@ -37,7 +37,7 @@ TopoMap buildMap(const std::vector<Observation>& teach, const perception::Segmen
             "map build: teach image {} is {}x{}, camera {}x{}", i, obs.rgb.cols, obs.rgb.rows,
             map.meta.camera.width, map.meta.camera.height);
     perception::Segments segs = segmenter.segment(obs);
-    if (segs.empty()) {  // spec §7.2: one all-true mask
+    if (segs.empty()) {  // docs/reference.md §7.2: one all-true mask
       segs.width = obs.rgb.cols;
       segs.height = obs.rgb.rows;
       segs.items.push_back(perception::segmentFromMask(cv::Mat(obs.rgb.size(), CV_8UC1, cv::Scalar(255))));

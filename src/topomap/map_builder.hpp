@@ -1,10 +1,11 @@
 #pragma once
-// Builds the object-level topological map from a teach run (spec §7): segment every
+// Builds the object-level topological map from a teach run (docs/reference.md §7): segment every
 // image, Delaunay intra-image edges, correspondences with the next `window` images as
 // inter-image edges. Works with any Segmenter / SegmentMatcher back-end.
 #include <functional>
 #include <vector>
 
+#include "core/config_key.hpp"
 #include "core/observation.hpp"
 #include "perception/segment_matcher.hpp"
 #include "perception/segmenter.hpp"
@@ -13,10 +14,10 @@
 namespace tango::topomap {
 
 struct MapBuildConfig {
-  int window = 3;           // each image is matched with the next `window` images (spec §7.4)
-  bool match_area = true;   // area-ratio test while mapping (spec §6.2, mapping uses True)
+  int window = 3;           // each image is matched with the next `window` images (docs/reference.md §7.4)
+  bool match_area = true;   // area-ratio test while mapping (docs/reference.md §6.2, mapping uses True)
   bool keep_images = true;  // store the teach RGB in the map (needed by `map show`, non-gt matchers)
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("window", window, "inter-image matching window, images");
@@ -29,7 +30,7 @@ struct MapBuildConfig {
 using BuildProgress = std::function<void(std::size_t done, std::size_t total)>;
 
 // `meta` is copied into the map (camera must match the frames). An image without any
-// segment gets one whole-image segment, as the reference does (spec §7.2).
+// segment gets one whole-image segment, as the reference does (docs/reference.md §7.2).
 // tango::Error on an empty run, frames of different sizes or malformed frames.
 TopoMap buildMap(const std::vector<Observation>& teach, const perception::Segmenter& segmenter,
                  const perception::SegmentMatcher& matcher, const MapBuildConfig& config, MapMetadata meta,

@@ -6,11 +6,11 @@
 
 namespace tango::topomap {
 
-void MapDrawConfig::validate() const {
-  require(columns >= 1 && columns <= 100, "map show: columns = {}: expected 1..100", columns);
-  require(scale > 0.05 && scale <= 4.0, "map show: scale = {}: expected (0.05, 4]", scale);
-  require(first_image >= 0, "map show: first image {}: expected >= 0", first_image);
-  require(max_images >= 1 && max_images <= 1000, "map show: max images {}: expected 1..1000", max_images);
+void MapDrawConfig::validate(const ConfigKey& key) const {
+  require(columns >= 1 && columns <= 100, "{} = {}: expected 1..100", key("columns"), columns);
+  require(scale > 0.05 && scale <= 4.0, "{} = {}: expected (0.05, 4]", key("scale"), scale);
+  require(first_image >= 0, "{} = {}: expected >= 0", key("first_image"), first_image);
+  require(max_images >= 1 && max_images <= 1000, "{} = {}: expected 1..1000", key("max_images"), max_images);
 }
 
 cv::Mat drawMap(const TopoMap& map, const MapDrawConfig& config) {

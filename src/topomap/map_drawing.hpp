@@ -4,6 +4,7 @@
 // goal node ringed in red.
 #include <opencv2/core/mat.hpp>
 
+#include "core/config_key.hpp"
 #include "topomap/topo_map.hpp"
 
 namespace tango::topomap {
@@ -13,7 +14,7 @@ struct MapDrawConfig {
   double scale = 0.5;       // tile size relative to the teach image
   int first_image = 0;      // first teach image drawn
   int max_images = 64;      // at most this many images
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("columns", columns, "tiles per row");

@@ -1,5 +1,5 @@
 #pragma once
-// The object-level topological graph (spec §7): one node per segment of every teach
+// The object-level topological graph (docs/reference.md §7): one node per segment of every teach
 // image, intra-image edges (Delaunay neighbours, weight 1) and inter-image edges
 // (segment correspondences, weight 0). Stored as a CSR adjacency for fast searches.
 #include <cstdint>
@@ -25,7 +25,7 @@ enum class EdgeKind : std::uint8_t {
   kInter = 1,  // data association between images: weight 0
 };
 
-// Path-length weight of an edge (spec §9.3: `margin` weights, intra 1, inter 0).
+// Path-length weight of an edge (docs/reference.md §9.3: `margin` weights, intra 1, inter 0).
 inline int edgeWeight(EdgeKind kind) { return kind == EdgeKind::kIntra ? 1 : 0; }
 
 struct MapEdge {
@@ -69,7 +69,7 @@ class ObjectGraph {
   std::vector<Neighbour> adj_;
 };
 
-// Path length treated as "no path" (spec §9.3 uses 1e6).
+// Path length treated as "no path" (docs/reference.md §9.3 uses 1e6).
 inline constexpr int kUnreachable = 1'000'000;
 
 // Shortest path length from every node to the nearest of `targets` with 0/1 edge

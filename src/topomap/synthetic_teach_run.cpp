@@ -6,10 +6,11 @@
 
 namespace tango::topomap {
 
-void SyntheticTeachConfig::validate() const {
-  require(image_count >= 1, "synthetic.image_count = {}: expected >= 1", image_count);
-  require(width >= 32 && height >= 32, "synthetic size {}x{}: expected >= 32x32", width, height);
-  require(step_px >= 1 && step_px < width, "synthetic.step_px = {}: expected 1..{}", step_px, width - 1);
+void SyntheticTeachConfig::validate(const ConfigKey& key) const {
+  require(image_count >= 1, "{} = {}: expected >= 1", key("image_count"), image_count);
+  require(width >= 32 && height >= 32, "{} x {} = {} x {}: expected >= 32 x 32", key("width"), key("height"), width,
+          height);
+  require(step_px >= 1 && step_px < width, "{} = {}: expected 1..{}", key("step_px"), step_px, width - 1);
 }
 
 namespace {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/config_key.hpp"
 #include "core/observation.hpp"
 
 namespace tango::topomap {
@@ -19,7 +20,7 @@ struct SyntheticTeachConfig {
   int step_px = 24;       // camera shift per frame along the panorama
   bool with_floor = false;  // a floor band (instance 1) under everything
   std::uint64_t seed = 1;
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("image_count", image_count, "frames");

@@ -38,7 +38,7 @@ TeachRun loadTeachRun(const std::filesystem::path& dir);
 void saveTeachRun(const TeachRun& run, const std::filesystem::path& dir);
 
 // Builds the map of a teach run with the back-ends named by `perception` and, when the
-// run names a goal instance with instance images, stores the goal node (spec §9.1: the
+// run names a goal instance with instance images, stores the goal node (docs/reference.md §9.1: the
 // node of the last image with the largest IoU with the goal instance's mask).
 TopoMap buildMapForTeachRun(const TeachRun& run, const perception::PerceptionConfig& perception,
                             const MapBuildConfig& config, const BuildProgress& progress = {});

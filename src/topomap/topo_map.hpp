@@ -16,9 +16,9 @@ namespace tango::topomap {
 struct MapMetadata {
   CameraConfig camera;                          // camera of the teach run
   perception::PerceptionConfig perception;      // back-ends that segmented and matched
-  int window = 3;                               // inter-image matching window (spec §7.4)
+  int window = 3;                               // inter-image matching window (docs/reference.md §7.4)
   std::optional<std::uint32_t> goal_instance_id;  // the episode's goal object, if known
-  std::optional<int> goal_node;                 // its node in the last teach image (spec §9.1), if found
+  std::optional<int> goal_node;                 // its node in the last teach image (docs/reference.md §9.1), if found
   std::string source;                           // e.g. the episode folder
 };
 

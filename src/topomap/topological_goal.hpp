@@ -1,11 +1,12 @@
 #pragma once
-// The per-step topological goal source (`no-gt` flow, spec §10.3): localise the view
+// The per-step topological goal source (`no-gt` flow, docs/reference.md §10.3): localise the view
 // against the map, look up the matched nodes' path lengths, paint the goal mask.
 // With the gt segmenter and matcher this is the object-graph planning of gt-topological
 // driven through the same code as the predicted pipeline.
 #include <memory>
 #include <optional>
 
+#include "core/config_key.hpp"
 #include "perception/segment_matcher.hpp"
 #include "topomap/global_planner.hpp"
 #include "topomap/goal_mask.hpp"
@@ -17,11 +18,11 @@ namespace tango::topomap {
 struct TopologicalGoalConfig {
   LocalizerConfig localizer;
   PlannerConfig planner;
-  void validate() const { localizer.validate(); }
+  void validate(const ConfigKey& key = {}) const { localizer.validate(key / "localizer"); }
   template <class V>
   void visit(V&& v) {
-    v("localizer", localizer, "localisation window and history (spec §8)");
-    v("planner", planner, "goal target set (spec §9.2)");
+    v("localizer", localizer, "localisation window and history (docs/reference.md §8)");
+    v("planner", planner, "goal target set (docs/reference.md §9.2)");
   }
 };
 

@@ -82,8 +82,8 @@ TEST(SceneCommand, ShowsAMeshFile) {
 
 TEST(DatasetCommandArgs, RejectsBadArguments) {
   const fs::path dir = test::tempDir("args");
-  expectError(test::runTango("dataset make --houses 0 --out " + (dir / "a").string()), "dataset.houses = 0");
-  expectError(test::runTango("dataset make --episodes-per-house -1 --out " + (dir / "a").string()), "dataset.episodes_per_house");
+  expectError(test::runTango("dataset make --houses 0 --out " + (dir / "a").string()), "houses = 0");
+  expectError(test::runTango("dataset make --episodes-per-house -1 --out " + (dir / "a").string()), "episodes_per_house = -1");
   expectError(test::runTango("dataset make --set episode.max_poses=abc --out " + (dir / "a").string()), "episode.max_poses");
   expectError(test::runTango("dataset make --set episode.nonsense=1 --out " + (dir / "a").string()), "unknown key");
   expectError(test::runTango("dataset make --config " + (dir / "missing.yaml").string() + " --out " + (dir / "a").string()),

@@ -29,7 +29,7 @@ cv::Point pixelOf(const Intrinsics& k, double x, double y, double z) {
 
 TEST(BevConfig, DefaultsAreTheReferenceGrid) {
   const BevConfig c;
-  EXPECT_EQ(c.cols(), 80);  // 10 m / 0.125 m (spec §11.1)
+  EXPECT_EQ(c.cols(), 80);  // 10 m / 0.125 m (docs/reference.md §11.1)
   EXPECT_EQ(c.rows(), 80);
   EXPECT_NO_THROW(c.validate());
 }
@@ -68,7 +68,7 @@ TEST(ProjectToBev, ObstacleOverridesFreeInTheSameCell) {
   depth.at<float>(b.y, b.x) = 3.0f;
   BevGrids g;
   projectToBev(depth, trav, rays, BevConfig{}, false, g);
-  EXPECT_EQ(cv::countNonZero(g.free), 0);  // free iff no non-traversable point (spec §11.2 step 5)
+  EXPECT_EQ(cv::countNonZero(g.free), 0);  // free iff no non-traversable point (docs/reference.md §11.2 step 5)
   EXPECT_EQ(cv::countNonZero(g.occupied), 1);
 }
 
@@ -81,7 +81,7 @@ TEST(ProjectToBev, PointsAboveTheCameraAreObstaclesOnlyInFixedMode) {
   projectToBev(f.depth, f.traversable, bevRays(k, false), BevConfig{}, false, fixed);
   projectToBev(f.depth, f.traversable, bevRays(k, true), BevConfig{}, true, ref);
   EXPECT_EQ(cv::countNonZero(fixed.occupied), 1);
-  EXPECT_EQ(cv::countNonZero(ref.occupied), 0);  // reference keeps Y > 0 only (spec §11.1 a)
+  EXPECT_EQ(cv::countNonZero(ref.occupied), 0);  // reference keeps Y > 0 only (docs/reference.md §11.1 (a))
   // Above robot_height_m (1.5 m above the floor) it is ignored in fixed mode too.
   const cv::Point q = pixelOf(k, 0.0, -1.3, 2.0);
   OnePixel high(k, q.y, q.x, 2.0f, false);
@@ -91,7 +91,7 @@ TEST(ProjectToBev, PointsAboveTheCameraAreObstaclesOnlyInFixedMode) {
 
 TEST(ProjectToBev, NearPointsWrapInReferenceModeAndClampOtherwise) {
   const Intrinsics k = Intrinsics::fromConfig(CameraConfig{});
-  // Z = 0.2 m: floor(0.2 / 0.125) - 3 = -2 → the reference's row 78 (spec §11.1 b).
+  // Z = 0.2 m: floor(0.2 / 0.125) - 3 = -2 → the reference's row 78 (docs/reference.md §11.1 (b)).
   const cv::Point p = pixelOf(k, 0.0, 0.1, 0.2);
   OnePixel f(k, p.y, p.x, 0.2f, false);
   BevGrids fixed, ref;

@@ -12,15 +12,15 @@ namespace {
 
 TEST(TangoControllerConfig, DefaultsAreTheReferenceEvaluation) {
   const TangoControllerConfig c;
-  EXPECT_DOUBLE_EQ(c.v_m, 0.05);  // spec §11.7
+  EXPECT_DOUBLE_EQ(c.v_m, 0.05);  // docs/reference.md §11.7
   EXPECT_DOUBLE_EQ(c.kp, 0.25);
-  EXPECT_EQ(c.min_free_cells, 10);  // spec §11.3 step 2
-  EXPECT_DOUBLE_EQ(c.fallback.gain, 1.0);  // spec §11.8: gain 1, tao 10, 0.01 m
+  EXPECT_EQ(c.min_free_cells, 10);  // docs/reference.md §11.3 step 2
+  EXPECT_DOUBLE_EQ(c.fallback.gain, 1.0);  // docs/reference.md §11.8: gain 1, tao 10, 0.01 m
   EXPECT_DOUBLE_EQ(c.fallback.tau, 10.0);
   EXPECT_DOUBLE_EQ(c.fallback.v_m, 0.01);
   EXPECT_DOUBLE_EQ(c.fallback.degenerate_v_m, 0.01);
   const RoboHopConfig r;
-  EXPECT_DOUBLE_EQ(r.gain, 1.0);  // spec §12 item 6: the robohop method uses gain 1, tao 5
+  EXPECT_DOUBLE_EQ(r.gain, 1.0);  // docs/reference.md §12.6: the robohop method uses gain 1, tao 5
   EXPECT_DOUBLE_EQ(r.tau, 5.0);
   EXPECT_NO_THROW(c.validate());
 }

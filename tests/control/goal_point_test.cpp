@@ -59,7 +59,7 @@ TEST(ComputeGoalPoint, ReferenceMixesIndicesOfTiedPixels) {
   const GoalPoint ref = computeGoalPoint(im.depth, im.goal, k, BevConfig{}, true, 99.0);
   EXPECT_EQ(ref.tied_pixels, 2);
   EXPECT_EQ(ref.pixel_row, 100);
-  EXPECT_EQ(ref.pixel_col, 140);  // r2 used as the column (spec §11.4)
+  EXPECT_EQ(ref.pixel_col, 140);  // r2 used as the column (docs/reference.md §11.4)
   EXPECT_FLOAT_EQ(ref.depth_m, 6.0f);
   const GoalPoint fixed = computeGoalPoint(im.depth, im.goal, k, BevConfig{}, false, 99.0);
   EXPECT_EQ(fixed.pixel_col, 30);  // first pixel in row-major order

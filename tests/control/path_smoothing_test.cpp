@@ -56,7 +56,7 @@ TEST(SmoothPath, StraightPathHasZeroHeadings) {
 }
 
 TEST(SmoothPath, ReferenceSkipsTheSplineBelowFourPoints) {
-  // 10 cells → every 5th → 2 points: raw, headings of the raw steps (spec §11.6 step 4).
+  // 10 cells → every 5th → 2 points: raw, headings of the raw steps (docs/reference.md §11.6 step 4).
   std::vector<BevCell> cells;
   for (int r = 0; r < 10; ++r) cells.push_back({r, 40 + r / 2});
   SmoothedPath s;

@@ -10,7 +10,7 @@ namespace tango::control {
 namespace {
 
 TEST(Pid, ProportionalOnlyIsKpTimesError) {
-  Pid pid;  // kp 0.25, ki = kd = 0 (spec §11.7)
+  Pid pid;  // kp 0.25, ki = kd = 0 (docs/reference.md §11.7)
   EXPECT_DOUBLE_EQ(pid.control(M_PI / 4, 0.0, 0.1), 0.25 * M_PI / 4);  // 45° → 11.25°
 }
 

@@ -1,4 +1,4 @@
-// Cross-check against the reference controller's formulas (spec §11, §12): inputs are
+// Cross-check against the reference controller's formulas (docs/reference.md §11, §12): inputs are
 // saved as .npy files and read back through the library's loader, and the expected
 // outputs are computed here by a direct transcription of the reference's steps (its
 // array expressions, networkx graph construction and Dijkstra, scipy's interpolating

@@ -94,7 +94,7 @@ TEST(RoboHopController, NeverLatchesVelocityAfterADegenerateStep) {
   EXPECT_DOUBLE_EQ(c.step(in).command.v_m, 0.0);  // degenerate
   in.segments = std::vector<SegmentCost>{{1.0, 15.0, 5.0}, {2.0, 3.0, 5.0}};
   const ControlOutput out = c.step(in);
-  EXPECT_DOUBLE_EQ(out.command.v_m, 0.05);  // the reference would stay at 0 (spec §12 item 7)
+  EXPECT_DOUBLE_EQ(out.command.v_m, 0.05);  // the reference would stay at 0 (docs/reference.md §12.7)
   EXPECT_EQ(out.acting, ActingController::kRoboHop);
   EXPECT_THROW(c.step(ControlInput{}), Error);
 }

@@ -82,7 +82,7 @@ TEST(TangoController, NoTraversableFloorHandsOverToRoboHop) {
   EXPECT_TRUE(out.tango.cells.empty());
   EXPECT_EQ(out.robohop.inliers, 2);       // the two boxes; floor and void are 100
   EXPECT_GT(out.command.yaw_rad, 0.0);     // cost-0 box on the right
-  EXPECT_DOUBLE_EQ(out.command.v_m, 0.01);  // the reference fallback speed (spec §11.8)
+  EXPECT_DOUBLE_EQ(out.command.v_m, 0.01);  // the reference fallback speed (docs/reference.md §11.8)
 }
 
 TEST(TangoController, FallbackUsesGivenSegmentsAndItsOwnGains) {

@@ -22,7 +22,7 @@ TEST(Intrinsics, ReferenceQuirkReproducesSpecValues) {
   CameraConfig c;
   c.reference_intrinsics = true;
   const Intrinsics k = Intrinsics::fromConfig(c);
-  EXPECT_NEAR(k.fy, 69.282, 1e-3);  // spec §0: (240/2) / tan(60°)
+  EXPECT_NEAR(k.fy, 69.282, 1e-3);  // docs/reference.md §0: (240/2) / tan(60°)
   EXPECT_DOUBLE_EQ(k.cx, 160.0);
   EXPECT_DOUBLE_EQ(k.cy, 120.0);
 }

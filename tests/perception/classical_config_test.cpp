@@ -54,7 +54,7 @@ TEST(ClassicalConfig, RejectsBadValuesNamingTheKey) {
     ClassicalConfig c;
     edit(c);
     try {
-      c.validate();
+      c.validate(ConfigKey("classical"));  // as the perception tree names it
       ADD_FAILURE() << key << ": expected tango::Error";
     } catch (const Error& e) {
       EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();

@@ -241,7 +241,7 @@ TEST_F(DamagedEpisode, BadValues) {
   editJson([](auto& j) { j["goal"].erase("instance_id"); });
   expectLoadError(dir_, "missing key 'goal.instance_id'");
   editJson([](auto& j) { j["teach"]["camera"]["width"] = -4; });
-  expectLoadError(dir_, "camera.width = -4");
+  expectLoadError(dir_, "teach.camera.width = -4");
   editJson([](auto& j) { j["teach"]["camera"]["lens"] = 1; });
   expectLoadError(dir_, "unknown key");
   editJson([](auto& j) { j["goal"]["position"] = {1.0, 2.0}; });

@@ -178,7 +178,7 @@ TEST(EpisodeConfig, ValidatesFieldsByName) {
   EXPECT_DOUBLE_EQ(c.robot_camera.height_m, 0.4);
   c.step_max_m = 0.1;  // below step_min_m
   try {
-    c.validate();
+    c.validate(ConfigKey("episode"));  // named as in a dataset config's episode: keys
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("episode.step_max_m"), std::string::npos) << e.what();

@@ -14,7 +14,7 @@ namespace tango::sim {
 namespace {
 
 constexpr double kCell = 0.05;         // occupancy grid cell, metres
-constexpr double kAgentRadius = 0.1;   // habitat default agent (spec §3.1)
+constexpr double kAgentRadius = 0.1;   // habitat default agent (docs/reference.md §3.1)
 constexpr double kAgentHeight = 1.5;
 
 bool isTraversable(const std::string& category) {

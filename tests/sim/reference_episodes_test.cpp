@@ -134,7 +134,7 @@ TEST(ReferenceEpisodes, ReadsThePapersArchive) {
   EXPECT_EQ(scenes.size(), 36u);
   EXPECT_EQ(categories, (std::map<std::string, int>{
                             {"bed", 13}, {"chair", 47}, {"plant", 20}, {"sofa", 11}, {"toilet", 7}, {"tv_monitor", 10}}));
-  EXPECT_EQ(states, 7104u);  // 65.8 per episode (spec §2.2)
+  EXPECT_EQ(states, 7104u);  // 65.8 per episode (docs/reference.md §2.2)
   // Measured: 567 states (25 episodes) are tilted up to ~10 degrees (x, z != 0); the rest pure yaw.
   EXPECT_EQ(tilted, 567u);
   EXPECT_EQ(lo, 26u);

@@ -128,7 +128,8 @@ inline void writeZip(const std::filesystem::path& path, const std::vector<std::p
 }
 
 // The reference archive (hm3d_iin_val.zip) if this machine has it: $TANGO_REFERENCE_EPISODES,
-// else <source>/../shared/data/reference/ or <source>/../../shared/data/reference/.
+// else a shared/data/reference/ folder one or two levels above the source tree (a
+// development machine's data checkout; the tests that need it skip without it).
 inline std::optional<std::filesystem::path> referenceArchive() {
   if (const char* env = std::getenv("TANGO_REFERENCE_EPISODES"); env && *env) return std::filesystem::path(env);
   for (const char* up : {"..", "../.."}) {

@@ -42,7 +42,7 @@ TEST(GoalTargets, GoalPlusSameImageNeighbours) {
   const auto alone = goalTargets(f.map.graph, goal, false);
   EXPECT_EQ(alone, std::vector<int>{goal});
   const auto with = goalTargets(f.map.graph, goal, true);
-  EXPECT_TRUE(std::binary_search(with.begin(), with.end(), goal));  // unlike the reference (spec §18.11)
+  EXPECT_TRUE(std::binary_search(with.begin(), with.end(), goal));  // unlike the reference (docs/reference.md §18.11)
   int same_image_nbrs = 0;
   for (const auto& nb : f.map.graph.neighbours(goal)) same_image_nbrs += f.map.graph.node(nb.node).image == 9;
   EXPECT_EQ(static_cast<int>(with.size()), same_image_nbrs + 1);

@@ -76,7 +76,7 @@ TEST(CostOfDistance, UnreachableIsUnknown) {
 // Along the teach run the best visible goal cost never increases, and the goal view
 // contains a zero-cost segment (the goal itself). The robot replays the run at a
 // quarter image per step (the controller's 0.05 m/step against ~0.2 m between teach
-// images, spec §11.7, §2.2).
+// images, docs/reference.md §11.7, §2.2).
 TEST(TopologicalGoalSource, GoalCostsAreMonotoneAlongTheTeachRun) {
   const auto f = test::makeGtFixture(40);
   const int last = f.map.imageCount() - 1;

@@ -1,6 +1,6 @@
 // The no-gt flow with back-ends that know nothing of instance ids: segments without
 // ids and a matcher that finds pixel correspondences from the RGB alone and votes
-// them into segment matches (spec §6.2). The map, localiser and planner code is the
+// them into segment matches (docs/reference.md §6.2). The map, localiser and planner code is the
 // same as for gt; this checks it needs nothing gt-specific.
 #include <gtest/gtest.h>
 

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <string>
 
+#include "core/config_key.hpp"
+
 namespace tango::perception {
 
 struct GraphSegmenterConfig {
@@ -14,7 +16,7 @@ struct GraphSegmenterConfig {
   double min_thickness_px = 4.0;     // thinner regions (mean width 2·area/perimeter) merge into neighbours
   double merge_lab_distance = 6.0;   // adjacent regions whose mean Lab colours are closer merge (0 = off)
   int max_segments = 48;             // keep only the largest N regions
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("sigma", sigma, "Gaussian pre-blur, pixels");
@@ -37,8 +39,8 @@ struct FeatureMatcherConfig {
   double ransac_confidence = 0.999;  // RANSAC confidence
   int min_inliers = 15;           // fewer geometric inliers: the frames do not match (no correspondences)
   double min_inlier_ratio = 0.25;  // fewer inliers per mutual match: the frames do not match (chance fits)
-  int min_votes = 1;              // a segment match needs this many shared inlier matches (1 = spec §6.2)
-  void validate() const;
+  int min_votes = 1;              // a segment match needs this many shared inlier matches (1 = docs/reference.md §6.2)
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("feature", feature, "sift | orb");
@@ -66,7 +68,7 @@ struct GeometricTraversabilityConfig {
   double segment_majority = 0.5;   // a segment is floor iff more than this fraction of its pixels is (0 = per pixel)
   double segment_mixed_band = 0.35;  // segments with a floor fraction within this of segment_majority stay per
                                     // pixel (they straddle the floor edge; docs/perception.md measures it)
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("camera_pitch_deg", camera_pitch_deg, "camera pitch down from horizontal, degrees");
@@ -86,7 +88,7 @@ struct ClassicalConfig {
   GraphSegmenterConfig segmenter;
   FeatureMatcherConfig matcher;
   GeometricTraversabilityConfig traversability;
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("segmenter", segmenter, "graph-based segmentation");

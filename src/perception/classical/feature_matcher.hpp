@@ -1,7 +1,7 @@
 #pragma once
 // Classical segment matcher: SIFT or ORB keypoints (OpenCV features2d), mutual nearest
 // neighbours passing Lowe's ratio test, geometric verification with a RANSAC fundamental
-// matrix (calib3d), then the spec §6.2 vote of the inlier pixel matches into segment
+// matrix (calib3d), then the docs/reference.md §6.2 vote of the inlier pixel matches into segment
 // correspondences. Frames with fewer than `min_inliers` verified matches do not match
 // (empty result, not an error). No learned weights.
 #include <memory>

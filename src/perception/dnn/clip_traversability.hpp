@@ -1,12 +1,12 @@
 #pragma once
-// Traversability from CLIP (spec §4.2 step 3): each segment's box crop of the RGB image
+// Traversability from CLIP (docs/reference.md §4.2 step 3): each segment's box crop of the RGB image
 // is embedded by a CLIP image-tower export and compared (cosine) with precomputed text
 // embeddings of the traversable labels; the mask is the union of traversable segments.
 //   image tower: <clip.input> [B,3,224,224] (short side -> 224 bicubic, centre crop,
 //                CLIP mean/std) -> <clip.output> [B,D]
 //   text embeddings: .npy float32/float64 [L,D], row l embeds clip.labels[l] (any norm;
 //                docs/models.md shows how to compute it with the text tower, offline)
-// Difference from the reference (spec §18 item 3): a segment is traversable when its best
+// Difference from the reference (docs/reference.md §18.3): a segment is traversable when its best
 // label similarity >= clip.threshold; the reference instead lets every label mark its
 // single best segment even when nothing traversable is in view (`reference_argmax`).
 // Crops are the segment's mask box (the reference uses FastSAM's detection box).

@@ -2,7 +2,7 @@
 // Predicted depth from a Depth Anything ONNX export (docs/models.md):
 //   image [1,3,H,W]  RGB / 255, ImageNet mean/std, H, W multiples of 14
 //   depth [1,H',W']  metric depth, or affine-invariant inverse depth (relative models)
-// Pre-processing as the reference (spec §5): keep-aspect "minimal" resize to multiples
+// Pre-processing as the reference (docs/reference.md §5): keep-aspect "minimal" resize to multiples
 // of 14 (240x320 -> 392x518), bilinear with align_corners = True. Post: nearest (or
 // bilinear) resize to the image, metres = metric_scale * out (0.44 in the reference), or
 // 1 / (inverse_scale * out + inverse_shift) for inverse-depth exports; non-positive or

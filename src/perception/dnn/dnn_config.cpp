@@ -7,77 +7,73 @@
 namespace tango::perception {
 namespace {
 
-void requireUnit(double x, const char* key) {
-  require(std::isfinite(x) && x >= 0.0 && x <= 1.0, "perception.dnn.{} = {}: expected in [0, 1]", key, x);
+void requireUnit(double x, const std::string& key) {
+  require(std::isfinite(x) && x >= 0.0 && x <= 1.0, "{} = {}: expected in [0, 1]", key, x);
 }
 
-void requirePath(const std::string& path, const char* key) {
-  require(!path.empty(), "perception.dnn.{} is empty: expected the path of the ONNX export (docs/models.md)", key);
+void requirePath(const std::string& path, const std::string& key) {
+  require(!path.empty(), "{} is empty: expected the path of the ONNX export (docs/models.md)", key);
 }
 
 }  // namespace
 
-void FastSamConfig::validate() const {
-  requirePath(model, "fastsam.model");
-  require(imgsz >= 32 && imgsz <= 4096 && imgsz % 32 == 0,
-          "perception.dnn.fastsam.imgsz = {}: expected a multiple of 32 in [32, 4096]", imgsz);
-  requireUnit(confidence, "fastsam.confidence");
-  requireUnit(iou, "fastsam.iou");
-  requireUnit(mask_threshold, "fastsam.mask_threshold");
-  require(max_detections >= 1, "perception.dnn.fastsam.max_detections = {}: expected >= 1", max_detections);
+void FastSamConfig::validate(const ConfigKey& key) const {
+  requirePath(model, key("model"));
+  require(imgsz >= 32 && imgsz <= 4096 && imgsz % 32 == 0, "{} = {}: expected a multiple of 32 in [32, 4096]",
+          key("imgsz"), imgsz);
+  requireUnit(confidence, key("confidence"));
+  requireUnit(iou, key("iou"));
+  requireUnit(mask_threshold, key("mask_threshold"));
+  require(max_detections >= 1, "{} = {}: expected >= 1", key("max_detections"), max_detections);
 }
 
-void DepthAnythingConfig::validate() const {
-  requirePath(model, "depth_anything.model");
+void DepthAnythingConfig::validate(const ConfigKey& key) const {
+  requirePath(model, key("model"));
   require(input_height >= 14 && input_height % 14 == 0 && input_width >= 14 && input_width % 14 == 0,
-          "perception.dnn.depth_anything.input_height x input_width = {} x {}: expected multiples of 14",
-          input_height, input_width);
-  requireOneOf("perception.dnn.depth_anything.output", output, {"metric", "inverse"});
-  require(std::isfinite(metric_scale) && metric_scale > 0,
-          "perception.dnn.depth_anything.metric_scale = {}: expected > 0", metric_scale);
-  require(std::isfinite(inverse_scale) && inverse_scale != 0,
-          "perception.dnn.depth_anything.inverse_scale = {}: expected finite and nonzero", inverse_scale);
-  require(std::isfinite(inverse_shift), "perception.dnn.depth_anything.inverse_shift = {}: expected finite",
-          inverse_shift);
-  requireOneOf("perception.dnn.depth_anything.resize", resize, {"nearest", "bilinear"});
+          "{} x {} = {} x {}: expected multiples of 14", key("input_height"), key("input_width"), input_height,
+          input_width);
+  requireOneOf(key("output"), output, {"metric", "inverse"});
+  require(std::isfinite(metric_scale) && metric_scale > 0, "{} = {}: expected > 0", key("metric_scale"), metric_scale);
+  require(std::isfinite(inverse_scale) && inverse_scale != 0, "{} = {}: expected finite and nonzero",
+          key("inverse_scale"), inverse_scale);
+  require(std::isfinite(inverse_shift), "{} = {}: expected finite", key("inverse_shift"), inverse_shift);
+  requireOneOf(key("resize"), resize, {"nearest", "bilinear"});
 }
 
-void ClipConfig::validate() const {
-  requirePath(model, "clip.model");
-  require(!input.empty() && !output.empty(), "perception.dnn.clip.input/output: expected tensor names");
-  require(!text_embeddings.empty(), "perception.dnn.clip.text_embeddings is empty: expected an .npy [L, D] file");
-  require(!labels.empty(), "perception.dnn.clip.labels is empty: expected the traversable labels");
+void ClipConfig::validate(const ConfigKey& key) const {
+  requirePath(model, key("model"));
+  require(!input.empty() && !output.empty(), "{} / {}: expected tensor names", key("input"), key("output"));
+  require(!text_embeddings.empty(), "{} is empty: expected an .npy [L, D] file", key("text_embeddings"));
+  require(!labels.empty(), "{} is empty: expected the traversable labels", key("labels"));
   require(std::isfinite(threshold) && threshold >= -1 && threshold <= 1,
-          "perception.dnn.clip.threshold = {}: expected a cosine similarity in [-1, 1]", threshold);
-  require(min_area_px >= 0, "perception.dnn.clip.min_area_px = {}: expected >= 0", min_area_px);
-  require(batch_size >= 1 && batch_size <= 256, "perception.dnn.clip.batch_size = {}: expected in [1, 256]",
-          batch_size);
+          "{} = {}: expected a cosine similarity in [-1, 1]", key("threshold"), threshold);
+  require(min_area_px >= 0, "{} = {}: expected >= 0", key("min_area_px"), min_area_px);
+  require(batch_size >= 1 && batch_size <= 256, "{} = {}: expected in [1, 256]", key("batch_size"), batch_size);
 }
 
-void SuperPointConfig::validate() const {
-  requirePath(model, "superpoint.model");
+void SuperPointConfig::validate(const ConfigKey& key) const {
+  requirePath(model, key("model"));
   require(resize_long_side == 0 || (resize_long_side >= 16 && resize_long_side <= 8192),
-          "perception.dnn.superpoint.resize_long_side = {}: expected 0 or in [16, 8192]", resize_long_side);
-  require(nms_radius >= 0 && nms_radius <= 32, "perception.dnn.superpoint.nms_radius = {}: expected in [0, 32]",
-          nms_radius);
-  requireUnit(detection_threshold, "superpoint.detection_threshold");
-  require(remove_borders >= 0, "perception.dnn.superpoint.remove_borders = {}: expected >= 0", remove_borders);
-  require(max_keypoints >= 1, "perception.dnn.superpoint.max_keypoints = {}: expected >= 1", max_keypoints);
+          "{} = {}: expected 0 or in [16, 8192]", key("resize_long_side"), resize_long_side);
+  require(nms_radius >= 0 && nms_radius <= 32, "{} = {}: expected in [0, 32]", key("nms_radius"), nms_radius);
+  requireUnit(detection_threshold, key("detection_threshold"));
+  require(remove_borders >= 0, "{} = {}: expected >= 0", key("remove_borders"), remove_borders);
+  require(max_keypoints >= 1, "{} = {}: expected >= 1", key("max_keypoints"), max_keypoints);
 }
 
-void LightGlueConfig::validate() const {
-  require(num_keypoints >= 0, "perception.dnn.lightglue.num_keypoints = {}: expected >= 0", num_keypoints);
-  requireUnit(filter_threshold, "lightglue.filter_threshold");
+void LightGlueConfig::validate(const ConfigKey& key) const {
+  require(num_keypoints >= 0, "{} = {}: expected >= 0", key("num_keypoints"), num_keypoints);
+  requireUnit(filter_threshold, key("filter_threshold"));
   require(std::isfinite(mnn_min_similarity) && mnn_min_similarity >= -1 && mnn_min_similarity <= 1,
-          "perception.dnn.lightglue.mnn_min_similarity = {}: expected in [-1, 1]", mnn_min_similarity);
+          "{} = {}: expected in [-1, 1]", key("mnn_min_similarity"), mnn_min_similarity);
 }
 
-void DnnConfig::validate() const {
-  fastsam.validate();
-  depth_anything.validate();
-  clip.validate();
-  superpoint.validate();
-  lightglue.validate();
+void DnnConfig::validate(const ConfigKey& key) const {
+  fastsam.validate(key / "fastsam");
+  depth_anything.validate(key / "depth_anything");
+  clip.validate(key / "clip");
+  superpoint.validate(key / "superpoint");
+  lightglue.validate(key / "lightglue");
 }
 
 }  // namespace tango::perception

@@ -1,10 +1,12 @@
 #pragma once
 // Settings of the foundation-model back-ends run through OpenCV DNN (ONNX exports the
 // user brings; docs/models.md says how to export each and what signature it must have).
-// Defaults reproduce the reference's settings (spec §4–§6) except where noted.
+// Defaults reproduce the reference's settings (docs/reference.md §4–§6) except where noted.
 // Relative model paths are resolved against the working directory.
 #include <string>
 #include <vector>
+
+#include "core/config_key.hpp"
 
 namespace tango::perception {
 
@@ -17,9 +19,9 @@ struct FastSamConfig {
   double iou = 0.7;                // NMS IoU above which the weaker box is dropped
   int max_detections = 300;        // kept after NMS, best first
   double mask_threshold = 0.5;     // sigmoid(coefficients . prototypes) above this is inside
-  bool swap_rb = false;            // reference quirk (spec §4.2 step 1): feed the net B,G,R planes
-  bool reference_padding = false;  // reference quirk (spec §4.2 step 7): resize masks with the padding kept
-  void validate() const;
+  bool swap_rb = false;            // reference quirk (docs/reference.md §4.2 step 1): feed the net B,G,R planes
+  bool reference_padding = false;  // reference quirk (docs/reference.md §4.2 step 7): resize masks with the padding kept
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("model", model, "FastSAM / YOLOv8-seg ONNX export");
@@ -41,11 +43,11 @@ struct DepthAnythingConfig {
   int input_width = 518;           // net input width (multiple of 14)
   bool keep_aspect = true;         // fit the image into input_* with MiDaS "minimal" keep-aspect resizing
   std::string output = "metric";   // metric: metres = scale * out; inverse: metres = 1 / (a * out + b)
-  double metric_scale = 0.44;      // reference's empirical depth_scale (spec §5)
+  double metric_scale = 0.44;      // reference's empirical depth_scale (docs/reference.md §5)
   double inverse_scale = 1.0;      // a: disparity = a * out + b (inverse output only)
   double inverse_shift = 0.0;      // b
   std::string resize = "nearest";  // back to the image size: nearest (reference) | bilinear
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("model", model, "Depth Anything ONNX export");
@@ -70,11 +72,11 @@ struct ClipConfig {
   std::vector<std::string> labels{"floor",  "flooring", "floor mat", "floor vent", "carpet",   "mat",
                                   "rug",    "doormat",  "shower floor", "pavement", "ground", "tiles"};
   double threshold = 0.25;         // min cosine similarity of a segment to its best label (uncalibrated)
-  bool reference_argmax = false;   // reference (spec §4.2 step 3): each label marks its best segment, no threshold
+  bool reference_argmax = false;   // reference (docs/reference.md §4.2 step 3): each label marks its best segment, no threshold
   int min_area_px = 100;           // segments with area <= this are not classified (reference: 100)
   int batch_size = 1;              // crops per forward (1 for fixed-batch exports)
   bool swap_rb = false;            // reference quirk: crops with R/B swapped
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("model", model, "CLIP image encoder ONNX export");
@@ -99,7 +101,7 @@ struct SuperPointConfig {
   double detection_threshold = 0.0; // keypoint score above this (reference 0: top-k decides)
   int remove_borders = 4;           // keypoints this close to the net-input border are dropped
   int max_keypoints = 2048;         // best-scoring keypoints kept
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("model", model, "SuperPoint dense-head ONNX export");
@@ -119,7 +121,7 @@ struct LightGlueConfig {
   int num_keypoints = 0;           // fixed N = M of the export (pad/truncate); 0 = any
   double filter_threshold = 0.1;   // min match probability (LightGlue default)
   double mnn_min_similarity = 0.7; // descriptor cosine for the mutual-nearest-neighbour fallback
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("model", model, "LightGlue ONNX export; empty = mutual nearest neighbours");
@@ -135,7 +137,7 @@ struct DnnConfig {
   ClipConfig clip;
   SuperPointConfig superpoint;
   LightGlueConfig lightglue;
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("fastsam", fastsam, "FastSAM segmenter");

@@ -3,15 +3,15 @@
 //   images  [1,3,H,W]  RGB / 255, letterboxed (pad value 114), H, W multiples of 32
 //   output0 [1,4+nc+32,A]  per anchor: box cx, cy, w, h (input pixels), nc class scores, 32 mask coefficients
 //   output1 [1,32,H/4,W/4] mask prototypes
-// Post-processing (spec §4.1–4.2): score > confidence, class-aware NMS, mask =
+// Post-processing (docs/reference.md §4.1–4.2): score > confidence, class-aware NMS, mask =
 // sigmoid(coefficients . prototypes) cropped to the box, bilinear upsampling to the net
 // input, letterbox removed, > mask_threshold, segments at the image size area-descending.
 //
-// Difference from the reference (spec §18 item 1): the reference resizes the padded
+// Difference from the reference (docs/reference.md §18.1): the reference resizes the padded
 // mask straight to the image size, squashing every mask vertically by the padding
 // (12 rows top and bottom at 240x320); here the padding is cut off first, so masks are
 // registered with the RGB image, the keypoints and the depth. `reference_padding`
-// restores the quirk. `swap_rb` reproduces the reference's R/B swap (spec §18 item 2).
+// restores the quirk. `swap_rb` reproduces the reference's R/B swap (docs/reference.md §18.2).
 #include <memory>
 #include <opencv2/core/mat.hpp>
 #include <vector>

@@ -84,7 +84,7 @@ class SuperPointLightGlue final : public SegmentMatcher {
     std::vector<PixelMatch> pixels;
     for (const auto& [i, j] : keypointMatches(*a, *b))
       pixels.push_back({{a->keypoints[i].x, a->keypoints[i].y}, {b->keypoints[j].x, b->keypoints[j].y}});
-    if (pixels.empty()) return {};  // spec §6.2 step 1
+    if (pixels.empty()) return {};  // docs/reference.md §6.2 step 1
     return voteSegmentMatches(pixels, source_segments, target_segments, match_area);
   }
 

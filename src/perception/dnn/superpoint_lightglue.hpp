@@ -1,5 +1,5 @@
 #pragma once
-// Segment matching from SuperPoint keypoints matched by LightGlue (spec §6), run as two
+// Segment matching from SuperPoint keypoints matched by LightGlue (docs/reference.md §6), run as two
 // OpenCV-4.6-compatible exports with the dynamic parts in C++ (docs/models.md):
 //   SuperPoint dense head: image [1,1,H,W] gray (0.299 R + 0.587 G + 0.114 B) / 255
 //     -> scores [1,65,H/8,W/8] (cell logits incl. dustbin), descriptors [1,256,H/8,W/8]
@@ -11,7 +11,7 @@
 //     log assignment. C++: mutual argmax with exp(score) > filter_threshold.
 //   Without a LightGlue model (lightglue.model = ""): mutual nearest neighbours of the
 //   descriptors with cosine >= mnn_min_similarity.
-// Keypoint matches become segment matches by voteSegmentMatches (spec §6.2).
+// Keypoint matches become segment matches by voteSegmentMatches (docs/reference.md §6.2).
 #include <memory>
 #include <opencv2/core/mat.hpp>
 #include <utility>

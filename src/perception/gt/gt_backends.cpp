@@ -11,9 +11,9 @@
 
 namespace tango::perception {
 
-void GtConfig::validate() const {
+void GtConfig::validate(const ConfigKey& key) const {
   require(std::isfinite(min_area_fraction) && min_area_fraction >= 0.0 && min_area_fraction < 1.0,
-          "perception.gt.min_area_fraction = {}: expected a fraction in [0, 1)", min_area_fraction);
+          "{} = {}: expected a fraction in [0, 1)", key("min_area_fraction"), min_area_fraction);
 }
 
 namespace {
@@ -46,7 +46,7 @@ class GtSegmenter : public Segmenter {
         s.sum_c += c, s.sum_r += r;
       }
     }
-    // Spec §10.1: instances of <= ceil(fraction·H·W) pixels are too small to be segments.
+    // docs/reference.md §10.1: instances of <= ceil(fraction·H·W) pixels are too small to be segments.
     const int min_area = static_cast<int>(std::ceil(config_.min_area_fraction * ids.rows * ids.cols));
     std::vector<std::int32_t> kept;
     for (const auto& [id, s] : stats)
@@ -116,7 +116,7 @@ class GtSegmentMatcher : public SegmentMatcher {
         if (score > best_score) best_score = score, best = static_cast<int>(j);
       }
       if (best < 0) continue;
-      if (match_area && !(best_score > 0.5)) continue;  // spec §6.2 step 7
+      if (match_area && !(best_score > 0.5)) continue;  // docs/reference.md §6.2 step 7
       out.push_back({static_cast<int>(i), best, best_score, 1});
     }
     return out;

@@ -3,13 +3,15 @@
 #include <string>
 #include <vector>
 
+#include "core/config_key.hpp"
+
 namespace tango::perception {
 
 struct GtConfig {
-  // Instances smaller than this fraction of the image are not segments (spec §10.1:
+  // Instances smaller than this fraction of the image are not segments (docs/reference.md §10.1:
   // ceil(0.001·H·W) = 77 px at 320×240).
   double min_area_fraction = 0.001;
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("min_area_fraction", min_area_fraction, "smallest instance kept, fraction of the image");

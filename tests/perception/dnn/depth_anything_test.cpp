@@ -35,7 +35,7 @@ Observation halves() {
 }
 
 TEST(DepthAnything, KeepAspectSizeMatchesTheReference) {
-  // Spec §5: 240x320 -> 392x518 (scale 1.619 -> 388.5 rows -> 28 * 14).
+  // docs/reference.md §5: 240x320 -> 392x518 (scale 1.619 -> 388.5 rows -> 28 * 14).
   EXPECT_EQ(keepAspectInputSize({320, 240}, {518, 392}, 14), cv::Size(518, 392));
   EXPECT_EQ(keepAspectInputSize({640, 480}, {518, 392}, 14), cv::Size(518, 392));
   EXPECT_EQ(keepAspectInputSize({100, 100}, {518, 392}, 14), cv::Size(392, 392));

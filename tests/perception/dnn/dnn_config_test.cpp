@@ -12,11 +12,11 @@ namespace {
 TEST(DnnConfig, DefaultsAreValidAndMatchTheReference) {
   DnnConfig c;
   EXPECT_NO_THROW(c.validate());
-  EXPECT_EQ(c.fastsam.imgsz, 480);               // spec §4.1
-  EXPECT_DOUBLE_EQ(c.fastsam.confidence, 0.5);   // spec §4.1 (eval path)
-  EXPECT_DOUBLE_EQ(c.depth_anything.metric_scale, 0.44);  // spec §5
-  EXPECT_EQ(c.clip.labels.size(), 12u);          // ORN's traversable list, spec §3.6
-  EXPECT_EQ(c.superpoint.max_keypoints, 2048);   // spec §6.1
+  EXPECT_EQ(c.fastsam.imgsz, 480);               // docs/reference.md §4.1
+  EXPECT_DOUBLE_EQ(c.fastsam.confidence, 0.5);   // docs/reference.md §4.1 (eval path)
+  EXPECT_DOUBLE_EQ(c.depth_anything.metric_scale, 0.44);  // docs/reference.md §5
+  EXPECT_EQ(c.clip.labels.size(), 12u);          // ORN's traversable list, docs/reference.md §3.6
+  EXPECT_EQ(c.superpoint.max_keypoints, 2048);   // docs/reference.md §6.1
   EXPECT_DOUBLE_EQ(c.lightglue.filter_threshold, 0.1);
 }
 

@@ -35,7 +35,7 @@ FastSamConfig config() {
 }
 
 TEST(FastSamLetterbox, MatchesUltralyticsAt240x320) {
-  // Spec §4.2 step 5: scale 1.5 -> 360x480, padded to 384x480 with 12 rows on top.
+  // docs/reference.md §4.2 step 5: scale 1.5 -> 360x480, padded to 384x480 with 12 rows on top.
   const Letterbox b = letterboxGeometry({320, 240}, 480, false);
   EXPECT_DOUBLE_EQ(b.scale, 1.5);
   EXPECT_EQ(b.resized, cv::Size(480, 360));
