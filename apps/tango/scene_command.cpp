@@ -22,6 +22,7 @@ struct ShowOptions {
   std::string mesh;
   std::string episode_dir;
   std::string out;
+  std::string config_file;             // YAML with house:, mesh_import:, navmesh:, render:, top_down: keys
   std::vector<std::string> overrides;  // house.*, mesh_import.*, navmesh.*, top_down.* settings
 };
 
@@ -32,12 +33,12 @@ struct ShowConfig {
   sim::NavMeshConfig navmesh;
   sim::RenderConfig render;
   sim::TopDownOptions top_down;
-  void validate() const {
-    house.validate();
-    mesh_import.validate();
-    navmesh.validate();
-    render.validate();
-    top_down.validate();
+  void validate(const ConfigKey& key = {}) const {
+    house.validate(key / "house");
+    mesh_import.validate(key / "mesh_import");
+    navmesh.validate(key / "navmesh");
+    render.validate(key / "render");
+    top_down.validate(key / "top_down");
   }
   template <class V>
   void visit(V&& v) {
@@ -73,6 +74,7 @@ void runShow(const ShowOptions& o) {
     ref.kind = sim::SceneRef::Kind::kMesh;
     ref.mesh_path = o.mesh;
   }
+  if (!o.config_file.empty()) loadYamlFile(config, o.config_file);
   applyOverrides(config, o.overrides);
   ref.house = config.house;
   ref.mesh_import = config.mesh_import;
@@ -96,6 +98,7 @@ const CommandRegistrar kRegistrar("scene", [](CLI::App& app) {
   show->add_option("--mesh", o->mesh, "mesh file (glb, gltf, obj, ply, dae)");
   show->add_option("--episode", o->episode_dir, "episode folder: draw its teach path (and use its house)");
   show->add_option("--out", o->out, "output PNG")->required();
+  show->add_option("--config", o->config_file, "YAML file with house:, mesh_import:, navmesh:, render:, top_down: keys");
   show->add_option("--set", o->overrides, "override a setting: key=value (house.*, mesh_import.*, navmesh.*, render.*, top_down.*)");
   show->callback([o] { runShow(*o); });
 });

@@ -78,6 +78,11 @@ TEST(SceneCommand, ShowsAMeshFile) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("mesh '"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::is_regular_file(dir / "top.png"));
+  // --config reaches the same settings as --set; a bad value names its key.
+  test::writeBytes(dir / "scene.yaml", "navmesh:\n  agent_radius_m: -1\n");
+  test::expectCommandError(test::runTango("scene show --mesh " + (dir / "room.obj").string() + " --config " +
+                                          (dir / "scene.yaml").string() + " --out " + (dir / "top2.png").string()),
+                           "navmesh.agent_radius_m = -1");
 }
 
 TEST(DatasetCommandArgs, RejectsBadArguments) {
