@@ -6,6 +6,7 @@
 
 #include "core/camera.hpp"
 #include "core/error.hpp"
+#include "test_util.hpp"
 
 namespace tango {
 namespace {
@@ -13,7 +14,7 @@ namespace {
 struct Inner {
   double gain = 0.25;
   std::vector<std::string> labels{"floor", "rug"};
-  void validate() const { require(gain >= 0, "inner.gain = {}: expected >= 0", gain); }
+  void validate(const ConfigKey& key = {}) const { require(gain >= 0, "{} = {}: expected >= 0", key("gain"), gain); }
   template <class V>
   void visit(V&& v) {
     v("gain", gain, "proportional gain");
@@ -27,9 +28,9 @@ struct Outer {
   std::string name = "tango";
   Inner inner;
   CameraConfig camera;
-  void validate() const {
-    inner.validate();
-    camera.validate();
+  void validate(const ConfigKey& key = {}) const {
+    inner.validate(key / "inner");
+    camera.validate(key / "camera");
   }
   template <class V>
   void visit(V&& v) {
@@ -74,6 +75,26 @@ TEST(Config, ValidationRunsAfterLoad) {
   Outer c;
   EXPECT_THROW(loadYamlText(c, "inner:\n  gain: -1\n"), Error);
   EXPECT_THROW(loadYamlText(c, "camera:\n  hfov_deg: 200\n"), Error);
+}
+
+TEST(ConfigKey, JoinsDottedKeys) {
+  EXPECT_EQ(ConfigKey()("tau"), "tau");
+  EXPECT_EQ((ConfigKey("tango") / "fallback")("tau"), "tango.fallback.tau");
+  EXPECT_EQ((ConfigKey() / "fallback").prefix(), "fallback");
+}
+
+TEST(Config, NestedValidationNamesTheFullKey) {
+  Outer c;
+  EXPECT_EQ(test::errorMessage([&] { applyOverrides(c, {"inner.gain=-1"}); }), "inner.gain = -1: expected >= 0");
+  Outer d;  // c now holds the bad gain
+  EXPECT_EQ(test::errorMessage([&] { loadYamlText(d, "camera:\n  hfov_deg: 200\n"); }),
+            "camera.hfov_deg = 200: expected in (1, 179)");
+  // A tree held deeper names the whole path; alone, a struct names its own fields.
+  Inner inner;
+  inner.gain = -2;
+  EXPECT_EQ(test::errorMessage([&] { inner.validate(ConfigKey("outer") / "inner"); }),
+            "outer.inner.gain = -2: expected >= 0");
+  EXPECT_EQ(test::errorMessage([&] { inner.validate(); }), "gain = -2: expected >= 0");
 }
 
 TEST(Config, OverridesUseDottedKeys) {
