@@ -6,8 +6,11 @@
 #include <cstdio>
 #include <map>
 
+#include "cli_suggest.hpp"
 #include "command_registry.hpp"
 #include "core/error.hpp"
+#include "core/logging.hpp"
+#include "core/version.hpp"
 
 namespace tango::app {
 namespace {
@@ -46,10 +49,11 @@ int main(int argc, char** argv) {
   using namespace tango;
   CLI::App app{"tango: object-level topometric visual navigation (TANGO, ICRA 2025)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "tango 0.1.0");
+  app.set_version_flag("--version", fmt::format("tango {} (commit {})", tango::core::version(), tango::core::gitCommit()));
   bool verbose = false;
-  app.add_flag("-v,--verbose", verbose, "debug logging");
-  app.parse_complete_callback([&] { spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info); });
+  app.add_flag("-v,--verbose", verbose, "debug logging (anywhere on the line: `tango map build -v ...`)");
+  app.fallthrough();  // subcommands (made after this) take the top-level options too
+  app.parse_complete_callback([&] { tango::core::configureLogging(verbose); });
   app::setupAllCommands(app);
   try {
     app.parse(argc, argv);
@@ -60,7 +64,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    return app::reportUserError(std::string(e.what()) + " (run with --help for the options)");
+    return app::reportUserError(app::describeParseError(app, e, std::vector<std::string>(argv + 1, argv + argc)));
   } catch (...) {
     const ErrorReport report = describeError(std::current_exception());
     if (!report.internal) return app::reportUserError(report.message);

@@ -1,10 +1,13 @@
 // The extension module tango._tango; python/tango/__init__.py re-exports it.
+#include <fmt/format.h>
 #include <pybind11/pybind11.h>
 
 #include <filesystem>
 
 #include "bindings.hpp"
 #include "core/error.hpp"
+#include "core/logging.hpp"
+#include "core/version.hpp"
 
 PYBIND11_MODULE(_tango, m) {
   m.doc() = "tango: object-level topometric visual navigation (C++ core)";
@@ -21,6 +24,10 @@ PYBIND11_MODULE(_tango, m) {
       PyErr_SetString(PyExc_RuntimeError, (std::string("tango internal error (a bug in tango): ") + e.what()).c_str());
     }
   });
+  // PEP 440 local version: "0.1.0+<commit>" (the commit CMake configured from).
+  m.attr("__version__") = fmt::format("{}+{}", tango::core::version(), tango::core::gitCommit());
+  m.attr("__git_commit__") = std::string(tango::core::gitCommit());
+  tango::core::configureLogging(false);  // the CLI's log style: "tango: warning: ..." on stderr
   tango::py_bind::bindCore(m);
 #if TANGO_WITH_SIM
   tango::py_bind::bindSim(m);

@@ -17,6 +17,7 @@ import sys as _sys
 from . import _tango
 from ._tango import *  # noqa: F401,F403
 from ._tango import Error, WITH_SIM, control, nav, perception, topomap
+from ._tango import __git_commit__, __version__  # "0.1.0+<commit>", the commit alone
 
 _STAGES = ["perception", "topomap", "control", "nav"]
 if WITH_SIM:

@@ -1,5 +1,5 @@
 #pragma once
-// Object categories: the reference's category lists (spec §3.6) and the instance id →
+// Object categories: the reference's category lists (docs/reference.md §3.6) and the instance id →
 // category table that ground-truth back-ends use instead of the simulator scene, so
 // perception, topomap and nav never depend on the simulator.
 #include <cstdint>

@@ -1,6 +1,7 @@
 #include "core/config.hpp"
 
 #include <yaml-cpp/eventhandler.h>
+#include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/suggest.hpp"
 
 namespace tango {
 
@@ -68,9 +70,9 @@ void setFromYaml(const FieldPtr& ptr, const YAML::Node& node, const std::string&
 const FieldList::Entry& findEntry(const FieldList& fields, const std::string& key, const std::string& full,
                                   const std::string& origin) {
   if (const FieldList::Entry* entry = fields.find(key)) return *entry;
-  std::string known;
-  for (const auto& e : fields.entries) known += (known.empty() ? "" : ", ") + e.key;
-  fail("{}: unknown key '{}' (known keys here: {})", origin, full, known);
+  std::vector<std::string> keys;
+  for (const auto& e : fields.entries) keys.push_back(e.key);
+  fail("{}: unknown key '{}'{} (known keys here: {})", origin, full, core::didYouMean(key, keys), fmt::join(keys, ", "));
 }
 
 void applyNode(const FieldList& fields, const YAML::Node& node, const std::string& prefix,

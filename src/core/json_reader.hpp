@@ -141,7 +141,7 @@ struct JsonReader {
       const FieldList fields = fieldsOf(out);
       if (complete) requireAllKeys(fields, v, path);
       applyJson(fields, v, origin + " [" + path + "]");
-      out.validate();
+      out.validate(ConfigKey(path));
     } catch (const Error& err) {
       if (std::string(err.what()).find(origin) == 0) throw;
       fail("{} [{}]: {}", origin, path, err.what());

@@ -33,7 +33,7 @@ RunGoal runGoal(const sim::Episode& episode, const sim::NavMesh& navmesh, const 
   g.position = alt.position;
   g.instance_id = alt.instance_id;
   g.image = alt.image_index;
-  // Spec §14.1: the start is the teach pose closest to 3 / 5 m geodesic from the alt goal.
+  // docs/reference.md §14.1: the start is the teach pose closest to 3 / 5 m geodesic from the alt goal.
   if (d == sim::Difficulty::kFull) return g;
   std::vector<double> dist;
   dist.reserve(episode.teach_poses.size());
@@ -126,7 +126,7 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
   result.start_image = config_.start_image;
 
   // The Navigator of this run: gt sources know the goal instance, no-gt finds it in the
-  // goal teach image (spec §9.1) 
+  // goal teach image (docs/reference.md §9.1) 
   const nav::NavigatorConfig nav_config = navigatorConfig(config_, key, camera, no_gt);
   NavMeshOracle oracle(navmesh, goal.position);
   std::shared_ptr<const nav::NavMap> map;

@@ -1,5 +1,5 @@
 #pragma once
-// Runs one episode of the benchmark (spec §1 per-step loop): the simulator loop around a
+// Runs one episode of the benchmark (docs/reference.md §1 per-step loop): the simulator loop around a
 // nav::Navigator plus the metrics. From the start pose of a difficulty, each step checks
 // success (geodesic <= radius), renders the robot camera, hands the frame (with the
 // simulator's instance ids and pose for the gt goal sources) to the Navigator and
@@ -32,7 +32,7 @@ struct RunTrace {
   EpisodeRecorder* recorder = nullptr;              // per-step panels when set
 };
 
-// Where a run starts and what it must reach (teach or alt goal, spec §3.5, §14.1).
+// Where a run starts and what it must reach (teach or alt goal, docs/reference.md §3.5, §14.1).
 struct RunGoal {
   Vec3d position = Vec3d::Zero();  // success is measured to this point
   std::uint32_t instance_id = 0;   // goal object

@@ -11,39 +11,40 @@ namespace {
 
 // Every value must be a name of E's table (core/enum_names.hpp).
 template <class E>
-void requireAllNames(const char* key, const std::vector<std::string>& values) {
-  require(!values.empty(), "eval.{} is empty: expected at least one value", key);
+void requireAllNames(const std::string& key, const std::vector<std::string>& values) {
+  require(!values.empty(), "{} is empty: expected at least one value", key);
   const auto& table = enumNames(E{});
   for (const auto& v : values)
-    require(table.tryParse(v).has_value(), "eval.{} = '{}': expected one of {}", key, v, table.list(", ", true));
+    require(table.tryParse(v).has_value(), "{} = '{}': expected one of {}", key, v, table.list(", ", true));
 }
 
-void requireAllOf(const char* key, const std::vector<std::string>& values, std::initializer_list<const char*> allowed) {
-  require(!values.empty(), "eval.{} is empty: expected at least one value", key);
-  for (const auto& v : values) requireOneOf(fmt::format("eval.{}", key), v, allowed);
+void requireAllOf(const std::string& key, const std::vector<std::string>& values,
+                  std::initializer_list<const char*> allowed) {
+  require(!values.empty(), "{} is empty: expected at least one value", key);
+  for (const auto& v : values) requireOneOf(key, v, allowed);
 }
 
 }  // namespace
 
-void EvalConfig::validate() const {
-  requireAllNames<nav::ControllerKind>("controllers", controllers);
-  requireAllNames<nav::GoalSourceKind>("goal_sources", goal_sources);
-  requireAllOf("difficulties", difficulties, {"easy", "hard", "full"});
-  requireAllOf("goals", goals, {"teach", "alt"});
-  require(max_steps >= 1 && max_steps <= 100000, "eval.max_steps = {}: expected in [1, 100000]", max_steps);
-  require(success_distance_m > 0 && success_distance_m < 100, "eval.success_distance_m = {}: expected in (0, 100)",
-          success_distance_m);
-  require(threads >= 0 && threads <= 256, "eval.threads = {}: expected in [0, 256]", threads);
-  requireOneOf("eval.start_image", start_image, {"known", "unknown"});
-  require(record_episodes >= 0, "eval.record_episodes = {}: expected >= 0", record_episodes);
+void EvalConfig::validate(const ConfigKey& key) const {
+  requireAllNames<nav::ControllerKind>(key("controllers"), controllers);
+  requireAllNames<nav::GoalSourceKind>(key("goal_sources"), goal_sources);
+  requireAllOf(key("difficulties"), difficulties, {"easy", "hard", "full"});
+  requireAllOf(key("goals"), goals, {"teach", "alt"});
+  require(max_steps >= 1 && max_steps <= 100000, "{} = {}: expected in [1, 100000]", key("max_steps"), max_steps);
+  require(success_distance_m > 0 && success_distance_m < 100, "{} = {}: expected in (0, 100)",
+          key("success_distance_m"), success_distance_m);
+  require(threads >= 0 && threads <= 256, "{} = {}: expected in [0, 256]", key("threads"), threads);
+  requireOneOf(key("start_image"), start_image, {"known", "unknown"});
+  require(record_episodes >= 0, "{} = {}: expected >= 0", key("record_episodes"), record_episodes);
   perception::perceptionPreset(perception_preset);  // throws on unknown names
-  perception.validate();
-  tango.validate();
-  robohop.validate();
-  map.validate();
-  topological.validate();
-  gt_metric.validate();
-  render.validate();
+  perception.validate(key / "perception");
+  tango.validate(key / "tango");
+  robohop.validate(key / "robohop");
+  map.validate(key / "map");
+  topological.validate(key / "topological");
+  gt_metric.validate(key / "gt_metric");
+  render.validate(key / "render");
 }
 
 EvalConfig loadEvalConfig(const std::string& path, const std::vector<std::string>& overrides) {

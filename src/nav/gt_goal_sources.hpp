@@ -1,7 +1,7 @@
 #pragma once
 // The ground-truth goal sources (simulator knowledge): gt-metric (geodesic distance of
-// every visible instance, spec §10.1) and gt-topological (the map built from instance ids,
-// the view associated by id, spec §10.2). Both read NavFrame::instances; gt-metric also
+// every visible instance, docs/reference.md §10.1) and gt-topological (the map built from instance ids,
+// the view associated by id, docs/reference.md §10.2). Both read NavFrame::instances; gt-metric also
 // NavFrame::pose and a GeodesicOracle.
 #include <cstdint>
 #include <memory>

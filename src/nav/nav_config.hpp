@@ -50,10 +50,10 @@ struct NavigatorConfig {
     v("goal_source", goal_source, "goal source: gt-metric | gt-topological | topological");
     v("camera", camera, "robot camera (mount height, depth range, default intrinsics)");
     v("perception", perception, "live-frame back-ends: segmenter, depth, traversability");
-    v("topological", topological, "localiser and planner (spec §8-9)");
-    v("gt_metric", gt_metric, "gt-metric goal masks (spec §10.1)");
-    v("tango", tango, "TANGO controller (spec §11)");
-    v("robohop", robohop, "RoboHop controller (spec §12)");
+    v("topological", topological, "localiser and planner (docs/reference.md §8-9)");
+    v("gt_metric", gt_metric, "gt-metric goal masks (docs/reference.md §10.1)");
+    v("tango", tango, "TANGO controller (docs/reference.md §11)");
+    v("robohop", robohop, "RoboHop controller (docs/reference.md §12)");
     v("velocity", velocity, "velocity command limits");
     v("arrive_distance_m", arrive_distance_m, "arrived when the goal object is this close by depth, metres");
   }

@@ -1,5 +1,5 @@
 #pragma once
-// The topological goal source (no ground truth, spec §10.3): the view's segments are
+// The topological goal source (no ground truth, docs/reference.md §10.3): the view's segments are
 // localised in the map by the map's matcher (topomap::TopologicalGoalSource), the matched
 // nodes' path lengths paint the goal mask. The map's features come from the NavMap, so a
 // new goal or episode extracts nothing again.

@@ -10,6 +10,7 @@
 
 #include "core/camera.hpp"
 #include "core/categories.hpp"
+#include "core/config_key.hpp"
 #include "perception/classical/classical_config.hpp"
 #include "perception/dnn/dnn_config.hpp"
 #include "perception/gt/gt_config.hpp"
@@ -26,7 +27,7 @@ struct PerceptionConfig {
   ClassicalConfig classical;
   DnnConfig dnn;
 
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("segmenter", segmenter, "gt | classical | dnn");
@@ -49,7 +50,7 @@ struct PerceptionContext {
   std::optional<Intrinsics> intrinsics = std::nullopt;  // of camera.width × camera.height frames
 };
 
-// Presets (edit a config, STYLE.md): "gt", "classical", "dnn" as in --perception.
+// Presets (edit a config, docs/architecture.md §3): "gt", "classical", "dnn" as in --perception.
 PerceptionConfig perceptionPreset(const std::string& name);
 
 }  // namespace tango::perception

@@ -35,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include "core/config_key.hpp"
 #include "sim/scene.hpp"
 
 namespace tango::sim {
@@ -51,7 +52,7 @@ struct MeshImportOptions {
   int max_memory_mb = 4096;             // memory the parser may add to what it inherits, MiB
   double semantic_max_distance_m = 0.1; // HM3D: render triangles farther than this from the semantic
                                         // mesh get the 'unknown' instance
-  void validate() const;                // throws tango::Error naming the bad field
+  void validate(const ConfigKey& key = {}) const;  // throws tango::Error naming the bad field
   // Seconds the parser may run on a file of `file_bytes`: timeout_s, or when it is 0,
   // 5 s + 1 s per MiB (a few seconds for a small file, minutes for a 100 MB scene).
   double parserTimeout(std::uintmax_t file_bytes) const;

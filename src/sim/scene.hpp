@@ -64,7 +64,7 @@ struct Scene {
   void validate() const;
 };
 
-// Category lists of the reference (spec §3.6), kept in core for the robot side.
+// Category lists of the reference (docs/reference.md §3.6), kept in core for the robot side.
 using tango::badGoalCategories;
 using tango::goalCategories;
 using tango::traversableCategories;

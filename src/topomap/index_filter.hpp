@@ -1,7 +1,7 @@
 #pragma once
 // Temporal filters over the teach index: each localisation step gives, per map image, how
 // many query segments matched it; the filter turns these into the estimated teach image.
-//   vote   the reference's (spec §8.2): the mode of the matched images over the last
+//   vote   the reference's (docs/reference.md §8.2): the mode of the matched images over the last
 //          `history_size` steps, smallest image on ties
 //   bayes  a discrete Bayes (HMM forward) filter: the belief over images is moved by a
 //          forward-motion prior each step (the robot advances along the teach run) and

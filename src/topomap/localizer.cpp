@@ -17,35 +17,37 @@ const char* localizeStatusName(LocalizeStatus status) {
   return "lost";
 }
 
-void LocalizerConfig::validate() const {
-  require(loc_radius >= 1, "localizer.loc_radius = {}: expected >= 1", loc_radius);
-  require(reloc_rad_add >= 0, "localizer.reloc_rad_add = {}: expected >= 0", reloc_rad_add);
-  require(reloc_rad_max >= loc_radius, "localizer.reloc_rad_max = {}: expected >= loc_radius ({})", reloc_rad_max,
-          loc_radius);
-  require(subsample_ref >= 1, "localizer.subsample_ref = {}: expected >= 1", subsample_ref);
-  require(min_num_matches >= 0, "localizer.min_num_matches = {}: expected >= 0", min_num_matches);
-  require(place_candidates >= 0 && place_candidates <= 1000, "localizer.place_candidates = {}: expected in [0, 1000]",
+void LocalizerConfig::validate(const ConfigKey& key) const {
+  require(loc_radius >= 1, "{} = {}: expected >= 1", key("loc_radius"), loc_radius);
+  require(reloc_rad_add >= 0, "{} = {}: expected >= 0", key("reloc_rad_add"), reloc_rad_add);
+  require(reloc_rad_max >= loc_radius, "{} = {}: expected >= {} ({})", key("reloc_rad_max"), reloc_rad_max,
+          key("loc_radius"), loc_radius);
+  require(subsample_ref >= 1, "{} = {}: expected >= 1", key("subsample_ref"), subsample_ref);
+  require(min_num_matches >= 0, "{} = {}: expected >= 0", key("min_num_matches"), min_num_matches);
+  require(place_candidates >= 0 && place_candidates <= 1000, "{} = {}: expected in [0, 1000]", key("place_candidates"),
           place_candidates);
-  require(place_min_matches >= 1, "localizer.place_min_matches = {}: expected >= 1", place_min_matches);
-  requireOneOf("localizer.filter", filter, {"bayes", "vote"});
-  requireOneOf("localizer.evidence", evidence, {"segments", "votes"});
-  require(history_size >= 1, "localizer.history_size = {}: expected >= 1", history_size);
+  require(place_min_matches >= 1, "{} = {}: expected >= 1", key("place_min_matches"), place_min_matches);
+  requireOneOf(key("filter"), filter, {"bayes", "vote"});
+  requireOneOf(key("evidence"), evidence, {"segments", "votes"});
+  require(history_size >= 1, "{} = {}: expected >= 1", key("history_size"), history_size);
   require(motion_backward_images >= 0 && motion_backward_images <= 100,
-          "localizer.motion_backward_images = {}: expected in [0, 100]", motion_backward_images);
+          "{} = {}: expected in [0, 100]", key("motion_backward_images"), motion_backward_images);
   require(motion_forward_images >= 0 && motion_forward_images <= 100,
-          "localizer.motion_forward_images = {}: expected in [0, 100]", motion_forward_images);
+          "{} = {}: expected in [0, 100]", key("motion_forward_images"), motion_forward_images);
   require(std::isfinite(motion_stay) && motion_stay >= 0 && motion_stay <= 1,
-          "localizer.motion_stay = {}: expected in [0, 1]", motion_stay);
+          "{} = {}: expected in [0, 1]", key("motion_stay"), motion_stay);
   require(std::isfinite(motion_backward) && motion_backward >= 0 && motion_stay + motion_backward <= 1,
-          "localizer.motion_backward = {}: expected in [0, 1 - motion_stay]", motion_backward);
+          "{} = {}: expected in [0, 1 - {}]", key("motion_backward"), motion_backward, key("motion_stay"));
   require(motion_backward == 0 || motion_backward_images > 0,
-          "localizer.motion_backward = {}: expected 0 when motion_backward_images = 0", motion_backward);
+          "{} = {}: expected 0 when {} = 0", key("motion_backward"), motion_backward,
+          key("motion_backward_images"));
   require(motion_stay + motion_backward == 1 || motion_forward_images > 0,
-          "localizer.motion_forward_images = 0: expected motion_stay + motion_backward = 1");
+          "{} = 0: expected {} + {} = 1", key("motion_forward_images"), key("motion_stay"),
+          key("motion_backward"));
   require(std::isfinite(match_weight) && match_weight > 0 && match_weight <= 50,
-          "localizer.match_weight = {}: expected in (0, 50]", match_weight);
+          "{} = {}: expected in (0, 50]", key("match_weight"), match_weight);
   require(std::isfinite(uniform_mixing) && uniform_mixing >= 0 && uniform_mixing < 1,
-          "localizer.uniform_mixing = {}: expected in [0, 1)", uniform_mixing);
+          "{} = {}: expected in [0, 1)", key("uniform_mixing"), uniform_mixing);
 }
 
 std::vector<std::shared_ptr<const perception::FrameFeatures>> extractMapFeatures(
@@ -113,7 +115,7 @@ void Localizer::matchWindow(Search& s, int begin, int end) {
     if (searched_[i]) continue;
     searched_[i] = 1;
     const int first = map_->graph.firstNode(i);
-    // match_area = False for localisation (spec §6.2, goal_gen.match_area).
+    // match_area = False for localisation (docs/reference.md §6.2, goal_gen.match_area).
     for (const auto& m : matcher_->match(s.query, s.segments, *features_[i], map_->segments[i], false)) {
       if (m.target < 0 || m.target >= map_->graph.nodeCountOf(i)) continue;
       s.matches.push_back({m.source, first + m.target});
@@ -178,7 +180,7 @@ void Localizer::windowSearch(Search& s, LocalizeResult& result) {
     result.window_end = ub_cap;
     return;
   }
-  // Relocalisation (spec §8.2 step 6, with the reference's crash fixed, §18.13): widen
+  // Relocalisation (docs/reference.md §8.2 step 6, with the reference's crash fixed, §18.13): widen
   // until matched, the window stops growing, or the radius limit is reached.
   int diameter = 2 * config_.loc_radius;
   while (lost() && diameter < 2 * config_.reloc_rad_max && config_.reloc_rad_add > 0) {
@@ -199,7 +201,7 @@ LocalizeResult Localizer::localize(const Observation& obs, const perception::Fra
                                    const perception::Segments& segments) {
   LocalizeResult result;
   result.image = filter_->estimate();
-  if (segments.empty()) {  // spec §8.2 step 7: the reference leaves None and crashes later
+  if (segments.empty()) {  // docs/reference.md §8.2 step 7: the reference leaves None and crashes later
     result.status = LocalizeStatus::kNoSegments;
     return result;
   }

@@ -1,5 +1,5 @@
 #pragma once
-// Localisation against the map (spec §8): match the query's segments to the map images in
+// Localisation against the map (docs/reference.md §8): match the query's segments to the map images in
 // a temporal window around the previous estimate; a temporal filter over the teach index
 // (index_filter.hpp: a discrete Bayes filter with a forward-motion prior, or the
 // reference's mode vote over `history_size` steps) turns the matches into the estimate.
@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/config_key.hpp"
 #include "perception/segment_matcher.hpp"
 #include "topomap/index_filter.hpp"
 #include "topomap/localizer_config.hpp"
@@ -59,7 +60,7 @@ MapLocalizationData prepareLocalization(const TopoMap& map, const perception::Se
 
 class Localizer {
  public:
-  // Keeps references to map and matcher. `goal_image` caps the window (spec §8.1);
+  // Keeps references to map and matcher. `goal_image` caps the window (docs/reference.md §8.1);
   // `start_image` (the start pose's nearest teach image) seeds the first window, else the
   // first step searches the whole map: by place recognition when `places` is given
   // (makePlaceIndex), else by matching every image up to the goal.

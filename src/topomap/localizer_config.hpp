@@ -1,13 +1,15 @@
 #pragma once
 // Settings of the localiser (localizer.hpp) and its temporal filter over the teach index
-// (index_filter.hpp). Defaults: the reference's window (spec §8.1) and what
+// (index_filter.hpp). Defaults: the reference's window (docs/reference.md §8.1) and what
 // docs/topomap.md measures for place recognition and the filter.
 #include <string>
+
+#include "core/config_key.hpp"
 
 namespace tango::topomap {
 
 struct LocalizerConfig {
-  int loc_radius = 4;       // window diameter = 2·loc_radius images (spec §8.1)
+  int loc_radius = 4;       // window diameter = 2·loc_radius images (docs/reference.md §8.1)
   int reloc_rad_add = 2;    // each relocalisation grows the radius by this
   int reloc_rad_max = 15;   // ... up to this radius
   int subsample_ref = 1;    // stride over the window's images
@@ -27,7 +29,7 @@ struct LocalizerConfig {
                                    // segments (matched query segments; images behind see them all, so it lags)
   double match_weight = 0.1;       // bayes: log-likelihood added per vote (or per matched segment)
   double uniform_mixing = 0.01;    // bayes: belief mixed with uniform each step (recovers from a wrong peak)
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("loc_radius", loc_radius, "localisation window radius, images");

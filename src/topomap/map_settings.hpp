@@ -20,7 +20,7 @@ struct MapSettings {
   template <class V>
   void visit(V&& v) {
     v("perception", perception, "back-ends that segment and match the teach images (edits the preset)");
-    v("map", map, "map building (spec §7)");
+    v("map", map, "map building (docs/reference.md §7)");
   }
 };
 

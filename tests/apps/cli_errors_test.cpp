@@ -52,7 +52,7 @@ TEST(CliErrors, PathsConfigsAndOverrides) {
 }
 
 TEST(CliErrors, ArgumentParserErrorsAreOneLineToo) {
-  expectUserError("fly", "A subcommand is required");
+  expectUserError("fly", "unknown command 'fly'");
   expectUserError("render --house 1", "--out");
   expectUserError("render --house 1 --out x.png --colour red", "--colour");
   const test::CommandRun help = test::runTango("render --help");

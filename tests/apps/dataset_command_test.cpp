@@ -78,12 +78,17 @@ TEST(SceneCommand, ShowsAMeshFile) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("mesh '"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::is_regular_file(dir / "top.png"));
+  // --config reaches the same settings as --set; a bad value names its key.
+  test::writeBytes(dir / "scene.yaml", "navmesh:\n  agent_radius_m: -1\n");
+  test::expectCommandError(test::runTango("scene show --mesh " + (dir / "room.obj").string() + " --config " +
+                                          (dir / "scene.yaml").string() + " --out " + (dir / "top2.png").string()),
+                           "navmesh.agent_radius_m = -1");
 }
 
 TEST(DatasetCommandArgs, RejectsBadArguments) {
   const fs::path dir = test::tempDir("args");
-  expectError(test::runTango("dataset make --houses 0 --out " + (dir / "a").string()), "dataset.houses = 0");
-  expectError(test::runTango("dataset make --episodes-per-house -1 --out " + (dir / "a").string()), "dataset.episodes_per_house");
+  expectError(test::runTango("dataset make --houses 0 --out " + (dir / "a").string()), "houses = 0");
+  expectError(test::runTango("dataset make --episodes-per-house -1 --out " + (dir / "a").string()), "episodes_per_house = -1");
   expectError(test::runTango("dataset make --set episode.max_poses=abc --out " + (dir / "a").string()), "episode.max_poses");
   expectError(test::runTango("dataset make --set episode.nonsense=1 --out " + (dir / "a").string()), "unknown key");
   expectError(test::runTango("dataset make --config " + (dir / "missing.yaml").string() + " --out " + (dir / "a").string()),
