@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/suggest.hpp"
 #include "eval/eval_config.hpp"
+#include "nav/nav_config.hpp"
 #include "perception/perception_config.hpp"
 #include "sim/dataset_maker.hpp"
 #include "topomap/map_builder.hpp"
@@ -53,6 +54,8 @@ const std::vector<SettingsTree>& settingsTrees() {
        [](const ConfigOptions& o) { return resolved(perception::perceptionPreset(o.perception), o); }},
       {"controller", "tango control step",
        [](const ConfigOptions& o) { return resolved(control::TangoControllerConfig{}, o); }},
+      {"navigator", "tango navigate, tango::nav::Navigator and tango.Navigator (perception: the map's when not set)",
+       [](const ConfigOptions& o) { return resolved(nav::NavigatorConfig{}, o); }},
   };
   return trees;
 }

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "command_registry.hpp"
+#include "help_text.hpp"
 #include "dataset_import_command.hpp"
 #include "scene_dataset_options.hpp"
 #include "core/config.hpp"
@@ -80,9 +81,9 @@ const CommandRegistrar kRegistrar("dataset", [](CLI::App& app) {
   auto make_opts = std::make_shared<MakeOptions>();
   auto* make = group->add_subcommand("make", "generate episodes and teach images in houses or in mesh/HM3D scenes");
   make->add_option("--out", make_opts->out, "output folder (new, empty, or an earlier dataset)")->required();
-  make->add_option("--houses", make_opts->houses, "houses (default 36)");
-  make->add_option("--episodes-per-house", make_opts->episodes_per_house, "episodes per house (default 3)");
-  make->add_option("--seed", make_opts->seed, "dataset seed (default 0)");
+  make->add_option("--houses", make_opts->houses, withDefault("houses", sim::DatasetConfig{}.houses));
+  make->add_option("--episodes-per-house", make_opts->episodes_per_house, withDefault("episodes per house", sim::DatasetConfig{}.episodes_per_house));
+  make->add_option("--seed", make_opts->seed, withDefault("dataset seed", sim::DatasetConfig{}.seed));
   make_opts->scenes.add(make);
   make->add_option("--config", make_opts->config_file, "YAML file with dataset settings");
   make->add_option("--set", make_opts->overrides, "override a setting: key=value (e.g. episode.max_poses=120)");

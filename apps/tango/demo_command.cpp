@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "command_registry.hpp"
+#include "help_text.hpp"
 #include "core/error.hpp"
 #include "core/output_dir.hpp"
 #include "core/progress.hpp"
@@ -72,11 +73,12 @@ void runDemo(const DemoOptions& o) {
 const CommandRegistrar kRegistrar("demo", [](CLI::App& app) {
   auto o = std::make_shared<DemoOptions>();
   auto* demo = app.add_subcommand("demo", "generate a small benchmark and run RoboHop vs TANGO on it");
-  demo->add_option("--out", o->out, "output folder (default demo_out; a rerun replaces the earlier demo's dataset/ and eval/)");
-  demo->add_option("--houses", o->houses, "houses (default 6)")->check(CLI::Range(1, 100));
-  demo->add_option("--episodes-per-house", o->episodes_per_house, "episodes per house (default 2)")
+  demo->add_option("--out", o->out, withDefault("output folder; a rerun replaces the earlier demo's dataset/ and eval/", DemoOptions{}.out));
+  demo->add_option("--houses", o->houses, withDefault("houses", DemoOptions{}.houses))->check(CLI::Range(1, 100));
+  demo->add_option("--episodes-per-house", o->episodes_per_house,
+                   withDefault("episodes per house", DemoOptions{}.episodes_per_house))
       ->check(CLI::Range(1, 10));
-  demo->add_option("--seed", o->seed, "dataset seed");
+  demo->add_option("--seed", o->seed, withDefault("dataset seed", DemoOptions{}.seed));
   demo->add_option("--threads", o->threads, "worker threads (0 = all cores)");
   demo->callback([o] { runDemo(*o); });
 });

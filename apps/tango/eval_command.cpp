@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "command_registry.hpp"
+#include "help_text.hpp"
 #include "core/error.hpp"
 #include "core/output_dir.hpp"
 #include "core/progress.hpp"
@@ -26,8 +27,8 @@ struct EvalOptions {
   std::string dataset, out, config_file;
   std::optional<int> generate;
   SceneOptions scenes;  // --generate from mesh / HM3D scenes; --scenes-root also finds a dataset's scenes
-  int episodes_per_house = 3;
-  std::uint64_t seed = 0;
+  int episodes_per_house = sim::DatasetConfig{}.episodes_per_house;
+  std::uint64_t seed = sim::DatasetConfig{}.seed;
   std::vector<std::string> controllers, goal_sources, difficulties, goals, overrides;
   std::optional<int> max_steps, threads;
   std::optional<std::string> record;  // failures | ID,... | N
@@ -103,17 +104,17 @@ const CommandRegistrar kRegistrar("eval", [](CLI::App& app) {
   eval->add_option("--generate", o->generate, "generate N houses (or use the first N --scenes) into OUT/dataset instead")
       ->check(CLI::Range(1, 10000));
   o->scenes.add(eval);
-  eval->add_option("--episodes-per-house", o->episodes_per_house, "with --generate (default 3)");
-  eval->add_option("--seed", o->seed, "with --generate: dataset seed (default 0)");
+  eval->add_option("--episodes-per-house", o->episodes_per_house, withDefault("with --generate", sim::DatasetConfig{}.episodes_per_house));
+  eval->add_option("--seed", o->seed, withDefault("with --generate: dataset seed", sim::DatasetConfig{}.seed));
   eval->add_option("--controllers", o->controllers, enumNames(nav::ControllerKind{}).list(","))->delimiter(',');
   eval->add_option("--goal-source", o->goal_sources, enumNames(nav::GoalSourceKind{}).list(",", true))
       ->delimiter(',');
   eval->add_option("--difficulty", o->difficulties, "easy,hard,full")->delimiter(',');
   eval->add_option("--goals", o->goals, "teach,alt")->delimiter(',');
-  eval->add_option("--max-steps", o->max_steps, "step budget (default 500)");
-  eval->add_option("--success-distance", o->success_distance, "success radius, metres (default 1.0)");
-  eval->add_option("--perception", o->perception, "no-gt perception: gt | classical | dnn (default classical)");
-  eval->add_option("--start-image", o->start_image, "no-gt: known (default) | unknown start teach image")
+  eval->add_option("--max-steps", o->max_steps, withDefault("step budget", eval::EvalConfig{}.max_steps));
+  eval->add_option("--success-distance", o->success_distance, withDefault("success radius, metres", eval::EvalConfig{}.success_distance_m));
+  eval->add_option("--perception", o->perception, withDefault("no-gt perception: gt | classical | dnn", eval::EvalConfig{}.perception_preset));
+  eval->add_option("--start-image", o->start_image, withDefault("no-gt start teach image: known | unknown", eval::EvalConfig{}.start_image))
       ->check(CLI::IsMember({"known", "unknown"}));
   eval->add_option("--threads", o->threads, "worker threads (0 = all cores)");
   eval->add_option("--episodes", o->episode_list, "run only these episodes: ID,ID,... or @FILE (one id a line)");

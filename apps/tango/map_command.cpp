@@ -5,7 +5,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "command_registry.hpp"
+#include "help_text.hpp"
 #include "core/atomic_file.hpp"
+#include "core/camera.hpp"
 #include "core/error.hpp"
 #include "core/output_dir.hpp"
 #include "core/progress.hpp"
@@ -88,7 +90,7 @@ CommandRegistrar reg("map", [](CLI::App& app) {
   b->add_option("--camera", build->camera, "with --images: intrinsics fx,fy,cx,cy in pixels")
       ->delimiter(',')
       ->expected(4);
-  b->add_option("--hfov", build->hfov_deg, "with --images: horizontal field of view, degrees (default 120)");
+  b->add_option("--hfov", build->hfov_deg, withDefault("with --images: horizontal field of view, degrees", CameraConfig{}.hfov_deg));
   b->add_option("--out", build->out, "map folder to write")->required();
   b->add_option("--perception", build->perception,
                 "perception preset: gt | classical | dnn (default gt for --episode, classical for --images)")

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "command_registry.hpp"
+#include "help_text.hpp"
 #include "core/progress.hpp"
 #include "eval/perception_check.hpp"
 #include "sim/dataset.hpp"
@@ -48,15 +49,15 @@ const CommandRegistrar kRegistrar("perception", [](CLI::App& app) {
       "check", "segment association precision/recall, traversability IoU, localisation accuracy, latencies");
   c->add_option("--dataset", a->dataset, "dataset folder (tango dataset make)")->required();
   c->add_option("--episodes", a->options.episodes, "first N episodes (default all)")->check(CLI::NonNegativeNumber);
-  c->add_option("--perception", a->perception, "perception preset: gt | classical | dnn (default classical)")
+  c->add_option("--perception", a->perception, withDefault("perception preset: gt | classical | dnn", CheckArgs{}.perception))
       ->check(CLI::IsMember({"gt", "classical", "dnn"}));
-  c->add_option("--robot-stride", a->options.robot_stride, "robot views at every n-th teach pose (default 1)")
+  c->add_option("--robot-stride", a->options.robot_stride, withDefault("robot views at every n-th teach pose", eval::PerceptionCheckOptions{}.robot_stride))
       ->check(CLI::PositiveNumber);
   c->add_option("--views-per-pose", a->options.views_per_pose,
-                "robot views per teach pose, interpolated along the run (default 4)")
+                withDefault("robot views per teach pose, interpolated along the run", eval::PerceptionCheckOptions{}.views_per_pose))
       ->check(CLI::PositiveNumber);
   c->add_option("--tolerance", a->options.localization_tolerance,
-                "localisation counts as correct within this many teach images (default 2)")
+                withDefault("localisation counts as correct within this many teach images", eval::PerceptionCheckOptions{}.localization_tolerance))
       ->check(CLI::NonNegativeNumber);
   c->add_option("--start-image", a->start_image, "localiser start: known (image 0, default) | unknown")
       ->check(CLI::IsMember({"known", "unknown"}));

@@ -7,23 +7,23 @@
 
 namespace tango::nav {
 
-void VelocityConfig::validate() const {
+void VelocityConfig::validate(const ConfigKey& key) const {
   require(std::isfinite(max_linear_m_s) && max_linear_m_s > 0.0 && max_linear_m_s <= 10.0,
-          "velocity.max_linear_m_s = {}: expected in (0, 10]", max_linear_m_s);
+          "{} = {}: expected in (0, 10]", key("max_linear_m_s"), max_linear_m_s);
   require(std::isfinite(max_angular_rad_s) && max_angular_rad_s > 0.0 && max_angular_rad_s <= 20.0,
-          "velocity.max_angular_rad_s = {}: expected in (0, 20]", max_angular_rad_s);
+          "{} = {}: expected in (0, 20]", key("max_angular_rad_s"), max_angular_rad_s);
 }
 
-void NavigatorConfig::validate() const {
-  camera.validate();
-  perception.validate();
-  topological.validate();
-  gt_metric.validate();
-  tango.validate();
-  robohop.validate();
-  velocity.validate();
+void NavigatorConfig::validate(const ConfigKey& key) const {
+  camera.validate(key / "camera");
+  perception.validate(key / "perception");
+  topological.validate(key / "topological");
+  gt_metric.validate(key / "gt_metric");
+  tango.validate(key / "tango");
+  robohop.validate(key / "robohop");
+  velocity.validate(key / "velocity");
   require(std::isfinite(arrive_distance_m) && arrive_distance_m > 0.0 && arrive_distance_m < 100.0,
-          "arrive_distance_m = {}: expected in (0, 100)", arrive_distance_m);
+          "{} = {}: expected in (0, 100)", key("arrive_distance_m"), arrive_distance_m);
 }
 
 NavigatorConfig loadNavigatorConfig(NavigatorConfig base, const std::string& path,

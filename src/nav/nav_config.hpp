@@ -7,6 +7,7 @@
 
 #include "control/controller_config.hpp"
 #include "core/camera.hpp"
+#include "core/config_key.hpp"
 #include "nav/nav_modes.hpp"
 #include "perception/perception_config.hpp"
 #include "topomap/gt_metric.hpp"
@@ -19,7 +20,7 @@ namespace tango::nav {
 struct VelocityConfig {
   double max_linear_m_s = 0.5;     // forward speed limit, m/s
   double max_angular_rad_s = 1.5;  // yaw-rate limit, rad/s
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("max_linear_m_s", max_linear_m_s, "forward speed limit, m/s");
@@ -43,7 +44,7 @@ struct NavigatorConfig {
   VelocityConfig velocity;
   double arrive_distance_m = 1.0;  // arrived: the goal object seen at most this far, planar depth, metres
 
-  void validate() const;
+  void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("controller", controller, "local controller: tango | tango-noswitch | robohop");

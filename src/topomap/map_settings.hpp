@@ -13,9 +13,9 @@ namespace tango::topomap {
 struct MapSettings {
   perception::PerceptionConfig perception;  // after the preset
   MapBuildConfig map;
-  void validate() const {
-    perception.validate();
-    map.validate();
+  void validate(const ConfigKey& key = {}) const {
+    perception.validate(key / "perception");
+    map.validate(key / "map");
   }
   template <class V>
   void visit(V&& v) {

@@ -9,6 +9,7 @@
 #include "control/controller_config.hpp"
 #include "core/config.hpp"
 #include "eval/eval_config.hpp"
+#include "nav/nav_config.hpp"
 #include "perception/perception_config.hpp"
 #include "sim/dataset_maker.hpp"
 #include "test_util.hpp"
@@ -77,6 +78,10 @@ TEST(ConfigKeys, PerceptionTreeNamesTheFullKey) {
 }
 TEST(ConfigKeys, ControllerTreeNamesTheFullKey) {
   expectWellNamed(checkTree<control::TangoControllerConfig>(), "controller");
+}
+
+TEST(ConfigKeys, NavigatorTreeNamesTheFullKey) {
+  expectWellNamed(checkTree<nav::NavigatorConfig>(), "navigator");
 }
 
 TEST(ConfigKeys, MapBuildTreeNamesTheFullKey) {
