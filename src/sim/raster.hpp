@@ -31,18 +31,7 @@ struct KeyPlane {
 // shared by two triangles is cut at bit-identical points.
 int clipNear(const Vec3f in[3], float near, Vec3f out[4]);
 
-// Fills the pixels whose centres lie in the convex polygon `poly` (n >= 3, either
-// winding) where the plane's key beats `key`, writing key and `tri`. Edges shared by
-// two polygons leave no gaps (exactly antisymmetric edge functions). On equal keys the
-// pixel keeps what it holds, so the first polygon drawn wins. `tag` goes to `tags` with
-// `tri` (the renderer's shading class, so shading needs no per-pixel triangle lookup).
-void fillConvex(const Vec2f* poly, int n, const KeyPlane& plane, std::int32_t tri, std::int32_t tag, int width,
-                int height, float* key, std::int32_t* ids, std::int32_t* tags);
-// As fillConvex, but on equal keys the lower `rank` (>= 0) wins, whatever the drawing
-// order: a pixel holding rank r (-1 = nothing) takes a polygon of equal key and rank < r.
-// Drawing ranked polygons in any order gives what fillConvex gives drawing them in rank order.
-void fillConvexRanked(const Vec2f* poly, int n, const KeyPlane& plane, std::int32_t rank, std::int32_t tag, int width,
-                      int height, float* key, std::int32_t* ranks, std::int32_t* tags);
+// The polygon fill: raster_fill.hpp.
 
 // Occlusion culling with a coarse buffer: per kTile x kTile pixel tile, the smallest
 // (farthest) key written so far. An object whose nearest possible key is below that

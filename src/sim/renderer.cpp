@@ -17,6 +17,7 @@
 
 #include "core/error.hpp"
 #include "sim/raster.hpp"
+#include "sim/raster_fill.hpp"
 #include "sim/render_scene.hpp"
 #include "sim/span_shading.hpp"
 #include "sim/texture.hpp"
@@ -114,7 +115,7 @@ struct Renderer::Impl {
 };
 
 template <bool kRanked, bool kProjected, class View, class RankOf>
-void Renderer::Impl::drawTriangles(const View& view, Scratch& scratch, std::uint32_t begin, std::uint32_t end,
+TANGO_SIMD_CLONES void Renderer::Impl::drawTriangles(const View& view, Scratch& scratch, std::uint32_t begin, std::uint32_t end,
                                    const RankOf& rank_of) const {
   const bool cull = config.cull_back_faces;
   const float w = static_cast<float>(view.width), h = static_cast<float>(view.height);
@@ -145,12 +146,8 @@ void Renderer::Impl::drawTriangles(const View& view, Scratch& scratch, std::uint
       if (m < 3) continue;
     }
     const std::int32_t cls = cull ? t.shade_class : -1;  // two-sided shading: per triangle
-    if constexpr (kRanked)
-      raster::fillConvexRanked(poly, m, plane, rank_of.rank(k, t), cls, view.width, view.height, scratch.key.data(),
-                               scratch.tri.data(), scratch.cls.data());
-    else
-      raster::fillConvex(poly, m, plane, rank_of.rank(k, t), cls, view.width, view.height, scratch.key.data(),
-                         scratch.tri.data(), scratch.cls.data());
+    raster::fillConvex<kRanked>(poly, m, plane, rank_of.rank(k, t), cls, view.width, view.height, scratch.key.data(),
+                                scratch.tri.data(), scratch.cls.data());
   }
 }
 
