@@ -223,10 +223,17 @@ RenderScene::RenderScene(const Scene& s, float ambient, float diffuse) {
   }
   // Procedural triangles that shade alike share a class: a shading span may cross them.
   std::map<std::tuple<std::uint32_t, std::uint8_t, float>, std::int32_t> classes;
-  for (Tri& t : tris)
-    if (t.attr == Tri::kNoAttr)
-      t.shade_class = classes.emplace(std::make_tuple(t.inst, t.axis, t.shade_front), static_cast<std::int32_t>(classes.size()))
-                          .first->second;
+  std::map<std::pair<std::uint32_t, std::uint8_t>, std::int32_t> groups;
+  for (Tri& t : tris) {
+    if (t.attr != Tri::kNoAttr) continue;
+    const auto [it, added] =
+        classes.emplace(std::make_tuple(t.inst, t.axis, t.shade_front), static_cast<std::int32_t>(classes.size()));
+    t.shade_class = it->second;
+    if (!added) continue;
+    class_shade.push_back(t.shade_front);
+    class_group.push_back(
+        groups.emplace(std::make_pair(t.inst, t.axis), static_cast<std::int32_t>(groups.size())).first->second);
+  }
   tri_of_rank.resize(tris.size());
   for (std::size_t t = 0; t < tris.size(); ++t) tri_of_rank[tris[t].rank] = static_cast<std::uint32_t>(t);
   std::vector<Eigen::AlignedBox3f> boxes(clusters.size());

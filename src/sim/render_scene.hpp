@@ -81,6 +81,10 @@ struct RenderScene {
   std::vector<Cluster> clusters;
   std::vector<BvhNode> bvh;               // node 0 is the root; empty for an empty scene
   std::vector<std::uint32_t> tri_of_rank;  // rank → index into tris
+  // Per shade class (Tri::shade_class): its shade (front) and its group, equal for equal
+  // (inst, axis): a shading span may cross the classes of a group, shading pixel by pixel.
+  std::vector<float> class_shade;
+  std::vector<std::int32_t> class_group;
 
   // Shading: ambient + diffuse * (0.6 + 0.4 n·light) of a fixed sky light.
   RenderScene(const Scene& scene, float ambient, float diffuse);

@@ -55,6 +55,21 @@ Scratch& threadScratch() {
   return s;
 }
 
+// shadeProceduralSpan for the texture's kind.
+template <bool kPerPixelShade>
+void shadeProcedural(const PreparedTexture& tex, const raster::SpanConstants& k, const float* key, int c0, int c1,
+                     std::uint8_t* rgb, float* depth, std::int32_t* ids) {
+  using Kind = SurfaceTexture::Kind;
+  using raster::shadeProceduralSpan;
+  switch (tex.kind) {
+    case Kind::kStripes: shadeProceduralSpan<Kind::kStripes, kPerPixelShade>(tex, k, key, c0, c1, rgb, depth, ids); break;
+    case Kind::kChecker: shadeProceduralSpan<Kind::kChecker, kPerPixelShade>(tex, k, key, c0, c1, rgb, depth, ids); break;
+    case Kind::kWood: shadeProceduralSpan<Kind::kWood, kPerPixelShade>(tex, k, key, c0, c1, rgb, depth, ids); break;
+    case Kind::kSpots: shadeProceduralSpan<Kind::kSpots, kPerPixelShade>(tex, k, key, c0, c1, rgb, depth, ids); break;
+    default: shadeProceduralSpan<Kind::kNoise, kPerPixelShade>(tex, k, key, c0, c1, rgb, depth, ids); break;
+  }
+}
+
 void allocate(cv::Mat& m, int rows, int cols, int type) {
   if (m.rows != rows || m.cols != cols || m.type() != type || !m.isContinuous()) m.create(rows, cols, type);
 }
@@ -110,8 +125,10 @@ struct Renderer::Impl {
   }
   // Shades pixels [c0, c1) of one row that all see triangle t (pinhole view), or triangles
   // that shade alike.
-  void shadeSpan(const raster::PerspectiveView& view, const Tri& t, const Vec3f& ray_row, const float* key, int c0,
-                 int c1, float max_depth, std::uint8_t* rgb, float* depth, std::int32_t* ids) const;
+  // cls: the row's shade classes when the span crosses several (shaded pixel by pixel), else nullptr.
+  void shadeSpan(const raster::PerspectiveView& view, const Tri& t, const Vec3f& ray_row, const float* key,
+                 const std::int32_t* cls, int c0, int c1, float max_depth, std::uint8_t* rgb, float* depth,
+                 std::int32_t* ids) const;
 };
 
 template <bool kRanked, bool kProjected, class View, class RankOf>
@@ -292,11 +309,16 @@ void Renderer::render(const Pose& pose, const CameraConfig& camera, Observation&
         std::fill(depth + c, depth + e, 0.0f);
         std::fill(ids + c, ids + e, 0);
       } else {
-        // Neighbouring triangles of the same shade class (dense meshes: runs of a pixel or
-        // two each) join the span: a procedural span's pixels depend only on the class.
-        if (cls[c] >= 0)
-          while (e < k.width && cls[e] == cls[c]) ++e;
-        im.shadeSpan(view, im.triOf(t), ray_row, key, c, e, max_depth, rgb, depth, ids);
+        // Neighbouring triangles of the same shade group (dense meshes: runs of a pixel or
+        // two each) join the span: a procedural span's pixels depend only on the group and
+        // each pixel's shade.
+        bool mixed = false;
+        if (const std::int32_t c_cls = cls[c]; c_cls >= 0) {
+          const std::int32_t group = im.rs.class_group[static_cast<std::size_t>(c_cls)];
+          for (; e < k.width && cls[e] >= 0 && im.rs.class_group[static_cast<std::size_t>(cls[e])] == group; ++e)
+            mixed = mixed || cls[e] != c_cls;
+        }
+        im.shadeSpan(view, im.triOf(t), ray_row, key, mixed ? cls : nullptr, c, e, max_depth, rgb, depth, ids);
       }
       c = e;
     }
@@ -304,8 +326,8 @@ void Renderer::render(const Pose& pose, const CameraConfig& camera, Observation&
 }
 
 void Renderer::Impl::shadeSpan(const raster::PerspectiveView& view, const Tri& t, const Vec3f& ray_row,
-                               const float* key, int c0, int c1, float max_depth, std::uint8_t* rgb, float* depth,
-                               std::int32_t* ids) const {
+                               const float* key, const std::int32_t* cls, int c0, int c1, float max_depth,
+                               std::uint8_t* rgb, float* depth, std::int32_t* ids) const {
   const bool front = config.cull_back_faces || view.frontSide(t.n, t.d) > 0.0f;
   const raster::Inst& inst = rs.insts[t.inst];
   if (t.attr != Tri::kNoAttr) {  // vertex colours / images: per pixel
@@ -322,21 +344,17 @@ void Renderer::Impl::shadeSpan(const raster::PerspectiveView& view, const Tri& t
   }
   // Texture plane axes (as in color()): normal x -> (z, y), y -> (x, z), z -> (x, y).
   const int as = t.axis == 0 ? 2 : 0, at = t.axis == 1 ? 2 : 1;
-  const float shade = front ? t.shade_front : t.shade_back;
+  const float shade = cls ? 1.0f : front ? t.shade_front : t.shade_back;  // per pixel: unshaded constants
   raster::SpanConstants k{view.origin[as], ray_row[as], view.ray_du[as], view.origin[at], ray_row[at], view.ray_du[at],
-                  {}, {}, inst.id, max_depth};
+                          {}, {}, inst.id, max_depth, cls, rs.class_shade.data()};
   for (int ch = 0; ch < 3; ++ch) {
-    k.base[ch] = inst.tex.base[ch] * shade;
-    k.delta[ch] = inst.tex.delta[ch] * shade;
+    k.base[ch] = cls ? inst.tex.base[ch] : inst.tex.base[ch] * shade;
+    k.delta[ch] = cls ? inst.tex.delta[ch] : inst.tex.delta[ch] * shade;
   }
-  using Kind = SurfaceTexture::Kind;
-  switch (inst.tex.kind) {
-    case Kind::kStripes: raster::shadeProceduralSpan<Kind::kStripes>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
-    case Kind::kChecker: raster::shadeProceduralSpan<Kind::kChecker>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
-    case Kind::kWood: raster::shadeProceduralSpan<Kind::kWood>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
-    case Kind::kSpots: raster::shadeProceduralSpan<Kind::kSpots>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
-    default: raster::shadeProceduralSpan<Kind::kNoise>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
-  }
+  if (cls)
+    shadeProcedural<true>(inst.tex, k, key, c0, c1, rgb, depth, ids);
+  else
+    shadeProcedural<false>(inst.tex, k, key, c0, c1, rgb, depth, ids);
 }
 
 Observation Renderer::renderTopDown(double x_min, double z_min, double x_max, double z_max, double metres_per_pixel,

@@ -13,16 +13,20 @@
 namespace tango::sim::raster {
 
 // Per-span constants of a procedural texture: texture coordinates s, t are affine in
-// the column along the ray (s = os + z (rs + dus c)), colour = base + pattern * delta
-// (already shaded).
+// the column along the ray (s = os + z (rs + dus c)), colour = base + pattern * delta,
+// both shaded (multiplied by the triangle's shade).
 struct SpanConstants {
   float os, rs, dus, ot, rt, dut;
-  float base[3], delta[3];
+  float base[3], delta[3];  // kPerPixelShade: unshaded
   std::int32_t id;
   float max_depth;
+  // kPerPixelShade: the shade of column c is class_shade[cls[c]] (spans over the shade
+  // classes of one instance and texture plane: dense meshes change class every few pixels).
+  const std::int32_t* cls = nullptr;
+  const float* class_shade = nullptr;
 };
 
-template <SurfaceTexture::Kind K>
+template <SurfaceTexture::Kind K, bool kPerPixelShade>
 TANGO_SIMD_CLONES inline void shadeProceduralSpan(const PreparedTexture& tex, const SpanConstants& k, const float* key,
                                                   int c0, int c1, std::uint8_t* rgb, float* depth, std::int32_t* ids) {
   constexpr int kChunk = 64;
@@ -52,11 +56,22 @@ TANGO_SIMD_CLONES inline void shadeProceduralSpan(const PreparedTexture& tex, co
     }
     for (int i = 0; i < n; ++i) ns[i] = 0.55f * table[fine[i]] + 0.45f * table[coarse[i]];
     for (int i = 0; i < n; ++i) fs[i] = texturePatternFromNoise<K>(tex, ns[i], ss[i], ts[i]);
-    for (int ch = 0; ch < 3; ++ch)
-      for (int i = 0; i < n; ++i) {  // clamp as integers: float min/max would branch here
-        const std::int32_t v = static_cast<std::int32_t>(k.base[ch] + fs[i] * k.delta[ch] + 0.5f);
-        col[ch][i] = v < 255 ? v : 255;
-      }
+    if constexpr (kPerPixelShade) {  // the products the uniform case makes once per span
+      alignas(32) float shade[kChunk];
+      for (int i = 0; i < n; ++i) shade[i] = k.class_shade[k.cls[b + i]];
+      for (int ch = 0; ch < 3; ++ch)
+        for (int i = 0; i < n; ++i) {
+          const std::int32_t v =
+              static_cast<std::int32_t>(k.base[ch] * shade[i] + fs[i] * (k.delta[ch] * shade[i]) + 0.5f);
+          col[ch][i] = v < 255 ? v : 255;
+        }
+    } else {
+      for (int ch = 0; ch < 3; ++ch)
+        for (int i = 0; i < n; ++i) {  // clamp as integers: float min/max would branch here
+          const std::int32_t v = static_cast<std::int32_t>(k.base[ch] + fs[i] * k.delta[ch] + 0.5f);
+          col[ch][i] = v < 255 ? v : 255;
+        }
+    }
     std::uint8_t* out = rgb + 3 * b;
     for (int i = 0; i < n; ++i) {
       out[3 * i] = static_cast<std::uint8_t>(col[0][i]);
