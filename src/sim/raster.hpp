@@ -8,6 +8,8 @@
 // (u, v) that grows towards the viewer (1/z for the pinhole camera, height for the
 // top-down view), so depth testing and depth recovery need no vertex interpolation.
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -43,6 +45,17 @@ struct TileKeys {
   void build(const float* key, int width, int height);
   // Hidden: every tile meeting pixels [c0, c1] x [r0, r1] already holds keys > max_key.
   bool hides(int c0, int r0, int c1, int r1, float max_key) const;
+  // Hidden: a polygon of this plane that can only take pixels of [c0, c1] x [r0, r1] (within
+  // the image) has a key below what they hold at each. The plane's largest key over the
+  // rectangle is bounded with room for the rounding of the fill's per-pixel key (a few ulps
+  // of the terms' magnitudes), so a hidden polygon would not have taken a pixel, ties included.
+  bool hidesPlane(int c0, int r0, int c1, int r1, const KeyPlane& p) const {
+    const float u0 = static_cast<float>(c0), u1 = static_cast<float>(c1), v0 = static_cast<float>(r0),
+                v1 = static_cast<float>(r1);
+    const float k_max = p.k0 + std::max(p.kv * v0, p.kv * v1) + std::max(p.ku * u0, p.ku * u1);
+    const float rounding = 1e-6f * (std::abs(p.k0) + std::abs(p.kv) * v1 + std::abs(p.ku) * u1);
+    return hides(c0, r0, c1, r1, k_max + rounding);
+  }
 };
 
 // Pinhole camera (core/camera.hpp) at world_from_camera.

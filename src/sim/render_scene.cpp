@@ -230,9 +230,9 @@ RenderScene::RenderScene(const Scene& s, float ambient, float diffuse) {
         classes.emplace(std::make_tuple(t.inst, t.axis, t.shade_front), static_cast<std::int32_t>(classes.size()));
     t.shade_class = it->second;
     if (!added) continue;
-    class_shade.push_back(t.shade_front);
-    class_group.push_back(
-        groups.emplace(std::make_pair(t.inst, t.axis), static_cast<std::int32_t>(groups.size())).first->second);
+    const std::int32_t group =
+        groups.emplace(std::make_pair(t.inst, t.axis), static_cast<std::int32_t>(groups.size())).first->second;
+    shade_classes.push_back(ShadeClass{t.inst, group, t.shade_front, t.axis});
   }
   tri_of_rank.resize(tris.size());
   for (std::size_t t = 0; t < tris.size(); ++t) tri_of_rank[tris[t].rank] = static_cast<std::uint32_t>(t);

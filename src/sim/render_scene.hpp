@@ -67,6 +67,16 @@ struct Cluster {
   bool backFacing(const Vec3f& eye) const;
 };
 
+// What shading needs of a procedural triangle (front side), shared by the triangles of a
+// class, so that shading a pixel needs no triangle lookup. A shading span may cross the
+// classes of one group (equal inst and axis), shading pixel by pixel.
+struct ShadeClass {
+  std::uint32_t inst = 0;   // into RenderScene::insts
+  std::int32_t group = 0;   // equal for equal (inst, axis)
+  float shade = 1;          // Tri::shade_front
+  std::uint8_t axis = 1;    // Tri::axis
+};
+
 struct BvhNode {
   Eigen::AlignedBox3f box;
   std::uint32_t left = 0, right = 0;  // children of an inner node
@@ -81,10 +91,7 @@ struct RenderScene {
   std::vector<Cluster> clusters;
   std::vector<BvhNode> bvh;               // node 0 is the root; empty for an empty scene
   std::vector<std::uint32_t> tri_of_rank;  // rank → index into tris
-  // Per shade class (Tri::shade_class): its shade (front) and its group, equal for equal
-  // (inst, axis): a shading span may cross the classes of a group, shading pixel by pixel.
-  std::vector<float> class_shade;
-  std::vector<std::int32_t> class_group;
+  std::vector<ShadeClass> shade_classes;  // by Tri::shade_class
 
   // Shading: ambient + diffuse * (0.6 + 0.4 n·light) of a fixed sky light.
   RenderScene(const Scene& scene, float ambient, float diffuse);

@@ -27,9 +27,9 @@ namespace {
 
 constexpr float kNearM = 0.01f;         // perspective near plane
 constexpr int kMaxTopDownSide = 8192;  // pixels
-// Cluster culling builds the tile buffer after this many triangles were drawn, then each
-// time as many more were drawn as before (1k, 2k, 4k, ...): early enough that what was
-// drawn nearest first hides what lies behind it, rarely enough to cost little.
+// Cluster culling rebuilds the tile buffer each time this many more triangles were drawn:
+// early enough that what was drawn nearest first hides what lies behind it (clusters, and
+// the triangles of the clusters drawn, are tested against it), rarely enough to cost little.
 constexpr std::uint32_t kTileRebuildTriangles = 1024;
 // Slack on an occlusion test's nearest key: a triangle's key at a pixel is rounded from its
 // plane, so it may exceed the exact 1/z of its box's nearest corner by a few ulps.
@@ -57,7 +57,7 @@ Scratch& threadScratch() {
 
 // shadeProceduralSpan for the texture's kind.
 template <bool kPerPixelShade>
-void shadeProcedural(const PreparedTexture& tex, const raster::SpanConstants& k, const float* key, int c0, int c1,
+void shadeTexture(const PreparedTexture& tex, const raster::SpanConstants& k, const float* key, int c0, int c1,
                      std::uint8_t* rgb, float* depth, std::int32_t* ids) {
   using Kind = SurfaceTexture::Kind;
   using raster::shadeProceduralSpan;
@@ -108,10 +108,11 @@ struct Renderer::Impl {
   void rasterizeClusters(const View& view, Scratch& scratch) const;
   // Rasterizes triangles [begin, end) of rs.tris whose view-space vertices are in scratch.cam
   // (kProjected: in front of the near plane, pixel coordinates in scratch.proj; triangles
-  // whose pixel box holds no pixel centre are skipped before any set-up).
+  // whose pixel box holds no pixel centre are skipped before any set-up, and those that
+  // `tiles` (if not null) proves hidden before they are filled).
   template <bool kRanked, bool kProjected = false, class View, class RankOf>
   void drawTriangles(const View& view, Scratch& scratch, std::uint32_t begin, std::uint32_t end,
-                     const RankOf& rank_of) const;
+                     const RankOf& rank_of, const raster::TileKeys* tiles = nullptr) const;
   // The triangle a pixel's scratch.tri value names.
   const Tri& triOf(std::int32_t value) const {
     const auto n = static_cast<std::int32_t>(rs.tris.size());
@@ -123,17 +124,21 @@ struct Renderer::Impl {
   std::int32_t rankOffset(const View& view, const raster::Inst& inst) const {
     return View::kOcclusionCulling && !view.surrounds(inst.box) ? static_cast<std::int32_t>(rs.tris.size()) : 0;
   }
-  // Shades pixels [c0, c1) of one row that all see triangle t (pinhole view), or triangles
-  // that shade alike.
-  // cls: the row's shade classes when the span crosses several (shaded pixel by pixel), else nullptr.
-  void shadeSpan(const raster::PerspectiveView& view, const Tri& t, const Vec3f& ray_row, const float* key,
-                 const std::int32_t* cls, int c0, int c1, float max_depth, std::uint8_t* rgb, float* depth,
-                 std::int32_t* ids) const;
+  // Shades pixels [c0, c1) of one row that all see triangle t (pinhole view).
+  void shadeSpan(const raster::PerspectiveView& view, const Tri& t, const Vec3f& ray_row, const float* key, int c0,
+                 int c1, float max_depth, std::uint8_t* rgb, float* depth, std::int32_t* ids) const;
+  // Shades pixels [c0, c1) of one row that all see procedural triangles of one instance and
+  // texture plane axis, with `shade`, or pixel by pixel that of their class in `cls` (the
+  // row's shade classes) if not null.
+  void shadeProcedural(const raster::PerspectiveView& view, std::uint32_t inst, int axis, float shade,
+                       const Vec3f& ray_row, const float* key, const std::int32_t* cls, int c0, int c1,
+                       float max_depth, std::uint8_t* rgb, float* depth, std::int32_t* ids) const;
 };
 
 template <bool kRanked, bool kProjected, class View, class RankOf>
-TANGO_SIMD_CLONES void Renderer::Impl::drawTriangles(const View& view, Scratch& scratch, std::uint32_t begin, std::uint32_t end,
-                                   const RankOf& rank_of) const {
+TANGO_SIMD_CLONES void Renderer::Impl::drawTriangles(const View& view, Scratch& scratch, std::uint32_t begin,
+                                                     std::uint32_t end, const RankOf& rank_of,
+                                                     const raster::TileKeys* tiles) const {
   const bool cull = config.cull_back_faces;
   const float w = static_cast<float>(view.width), h = static_cast<float>(view.height);
   for (std::uint32_t k = begin; k < end; ++k) {
@@ -143,6 +148,7 @@ TANGO_SIMD_CLONES void Renderer::Impl::drawTriangles(const View& view, Scratch& 
     if (side == 0.0f || (cull && side < 0.0f)) continue;
     Vec2f poly[4];
     int m = 3;
+    int c_lo = 0, c_hi = 0, r_lo = 0, r_hi = 0;  // kProjected: the rows it fills, its columns and one more each side
     if constexpr (kProjected) {
       poly[0] = scratch.proj[t.v[0]], poly[1] = scratch.proj[t.v[1]], poly[2] = scratch.proj[t.v[2]];
       // fillConvex fills the rows ceil(y_lo)..floor(y_hi) exactly; its column bounds come
@@ -154,9 +160,14 @@ TANGO_SIMD_CLONES void Renderer::Impl::drawTriangles(const View& view, Scratch& 
       if (std::ceil(y_lo) > std::floor(y_hi) || std::ceil(x_lo) > std::floor(x_hi) || x_hi < 0.0f || y_hi < 0.0f ||
           x_lo > w - 1.0f || y_lo > h - 1.0f)
         continue;
+      // Rounded edge crossings stray far less than a pixel beyond the vertices' columns.
+      c_lo = std::max(0, static_cast<int>(std::ceil(x_lo)) - 1), c_hi = std::min(view.width - 1, static_cast<int>(std::floor(x_hi)) + 1);
+      r_lo = std::max(0, static_cast<int>(std::ceil(y_lo))), r_hi = std::min(view.height - 1, static_cast<int>(std::floor(y_hi)));
     }
     raster::KeyPlane plane;
     if (!view.keyPlane(t.n, t.d, plane)) continue;
+    if constexpr (kProjected)
+      if (tiles && tiles->hidesPlane(c_lo, r_lo, c_hi, r_hi, plane)) continue;
     if constexpr (!kProjected) {
       const Vec3f tri_view[3] = {scratch.cam[t.v[0]], scratch.cam[t.v[1]], scratch.cam[t.v[2]]};
       m = view.clipAndProject(tri_view, poly);
@@ -257,7 +268,8 @@ void Renderer::Impl::rasterizeClusters(const View& view, Scratch& scratch) const
     for (std::uint32_t v = cluster.vert_begin; v < cluster.vert_end; ++v) scratch.cam[v] = view.toView(rs.verts[v]);
     if (view.boxInFront(cluster.box)) {
       for (std::uint32_t v = cluster.vert_begin; v < cluster.vert_end; ++v) scratch.proj[v] = view.project(scratch.cam[v]);
-      drawTriangles<true, true>(view, scratch, cluster.tri_begin, cluster.tri_end, ranks);
+      drawTriangles<true, true>(view, scratch, cluster.tri_begin, cluster.tri_end, ranks,
+                                View::kOcclusionCulling && tiles_built ? &scratch.tiles : nullptr);
     } else {
       drawTriangles<true>(view, scratch, cluster.tri_begin, cluster.tri_end, ranks);
     }
@@ -265,7 +277,7 @@ void Renderer::Impl::rasterizeClusters(const View& view, Scratch& scratch) const
     if (View::kOcclusionCulling && drawn >= next_build) {
       scratch.tiles.build(scratch.key.data(), view.width, view.height);
       tiles_built = true;
-      next_build = 2 * drawn;
+      next_build = drawn + kTileRebuildTriangles;
     }
   }
 }
@@ -312,13 +324,17 @@ void Renderer::render(const Pose& pose, const CameraConfig& camera, Observation&
         // Neighbouring triangles of the same shade group (dense meshes: runs of a pixel or
         // two each) join the span: a procedural span's pixels depend only on the group and
         // each pixel's shade.
-        bool mixed = false;
         if (const std::int32_t c_cls = cls[c]; c_cls >= 0) {
-          const std::int32_t group = im.rs.class_group[static_cast<std::size_t>(c_cls)];
-          for (; e < k.width && cls[e] >= 0 && im.rs.class_group[static_cast<std::size_t>(cls[e])] == group; ++e)
+          const raster::ShadeClass& sc = im.rs.shade_classes[static_cast<std::size_t>(c_cls)];
+          bool mixed = false;
+          for (; e < k.width && cls[e] >= 0 && im.rs.shade_classes[static_cast<std::size_t>(cls[e])].group == sc.group;
+               ++e)
             mixed = mixed || cls[e] != c_cls;
+          im.shadeProcedural(view, sc.inst, sc.axis, sc.shade, ray_row, key, mixed ? cls : nullptr, c, e, max_depth,
+                             rgb, depth, ids);
+        } else {
+          im.shadeSpan(view, im.triOf(t), ray_row, key, c, e, max_depth, rgb, depth, ids);
         }
-        im.shadeSpan(view, im.triOf(t), ray_row, key, mixed ? cls : nullptr, c, e, max_depth, rgb, depth, ids);
       }
       c = e;
     }
@@ -326,35 +342,43 @@ void Renderer::render(const Pose& pose, const CameraConfig& camera, Observation&
 }
 
 void Renderer::Impl::shadeSpan(const raster::PerspectiveView& view, const Tri& t, const Vec3f& ray_row,
-                               const float* key, const std::int32_t* cls, int c0, int c1, float max_depth,
-                               std::uint8_t* rgb, float* depth, std::int32_t* ids) const {
+                               const float* key, int c0, int c1, float max_depth, std::uint8_t* rgb, float* depth,
+                               std::int32_t* ids) const {
   const bool front = config.cull_back_faces || view.frontSide(t.n, t.d) > 0.0f;
-  const raster::Inst& inst = rs.insts[t.inst];
-  if (t.attr != Tri::kNoAttr) {  // vertex colours / images: per pixel
-    for (int c = c0; c < c1; ++c) {
-      const float z = 1.0f / key[c];
-      const Vec3f p = view.origin + z * (ray_row + view.ray_du * static_cast<float>(c));
-      const auto col = rs.color(t, p, front);
-      for (int ch = 0; ch < 3; ++ch) rgb[3 * c + ch] = static_cast<std::uint8_t>(std::min(col[ch], 255.0f) + 0.5f);
-      const bool in_range = z <= max_depth;
-      depth[c] = in_range ? z : 0.0f;
-      ids[c] = in_range ? inst.id : 0;
-    }
+  if (t.attr == Tri::kNoAttr) {
+    shadeProcedural(view, t.inst, t.axis, front ? t.shade_front : t.shade_back, ray_row, key, nullptr, c0, c1,
+                    max_depth, rgb, depth, ids);
     return;
   }
+  const std::int32_t id = rs.insts[t.inst].id;
+  for (int c = c0; c < c1; ++c) {  // vertex colours / images: per pixel
+    const float z = 1.0f / key[c];
+    const Vec3f p = view.origin + z * (ray_row + view.ray_du * static_cast<float>(c));
+    const auto col = rs.color(t, p, front);
+    for (int ch = 0; ch < 3; ++ch) rgb[3 * c + ch] = static_cast<std::uint8_t>(std::min(col[ch], 255.0f) + 0.5f);
+    const bool in_range = z <= max_depth;
+    depth[c] = in_range ? z : 0.0f;
+    ids[c] = in_range ? id : 0;
+  }
+}
+
+void Renderer::Impl::shadeProcedural(const raster::PerspectiveView& view, std::uint32_t inst_index, int axis,
+                                     float shade, const Vec3f& ray_row, const float* key, const std::int32_t* cls,
+                                     int c0, int c1, float max_depth, std::uint8_t* rgb, float* depth,
+                                     std::int32_t* ids) const {
+  const raster::Inst& inst = rs.insts[inst_index];
   // Texture plane axes (as in color()): normal x -> (z, y), y -> (x, z), z -> (x, y).
-  const int as = t.axis == 0 ? 2 : 0, at = t.axis == 1 ? 2 : 1;
-  const float shade = cls ? 1.0f : front ? t.shade_front : t.shade_back;  // per pixel: unshaded constants
+  const int as = axis == 0 ? 2 : 0, at = axis == 1 ? 2 : 1;
   raster::SpanConstants k{view.origin[as], ray_row[as], view.ray_du[as], view.origin[at], ray_row[at], view.ray_du[at],
-                          {}, {}, inst.id, max_depth, cls, rs.class_shade.data()};
-  for (int ch = 0; ch < 3; ++ch) {
+                          {}, {}, inst.id, max_depth, cls, rs.shade_classes.data()};
+  for (int ch = 0; ch < 3; ++ch) {  // per-pixel shading: unshaded
     k.base[ch] = cls ? inst.tex.base[ch] : inst.tex.base[ch] * shade;
     k.delta[ch] = cls ? inst.tex.delta[ch] : inst.tex.delta[ch] * shade;
   }
   if (cls)
-    shadeProcedural<true>(inst.tex, k, key, c0, c1, rgb, depth, ids);
+    shadeTexture<true>(inst.tex, k, key, c0, c1, rgb, depth, ids);
   else
-    shadeProcedural<false>(inst.tex, k, key, c0, c1, rgb, depth, ids);
+    shadeTexture<false>(inst.tex, k, key, c0, c1, rgb, depth, ids);
 }
 
 Observation Renderer::renderTopDown(double x_min, double z_min, double x_max, double z_max, double metres_per_pixel,

@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "sim/raster.hpp"
+#include "sim/render_scene.hpp"
 #include "sim/texture.hpp"
 
 namespace tango::sim::raster {
@@ -20,10 +21,10 @@ struct SpanConstants {
   float base[3], delta[3];  // kPerPixelShade: unshaded
   std::int32_t id;
   float max_depth;
-  // kPerPixelShade: the shade of column c is class_shade[cls[c]] (spans over the shade
+  // kPerPixelShade: the shade of column c is classes[cls[c]].shade (spans over the shade
   // classes of one instance and texture plane: dense meshes change class every few pixels).
   const std::int32_t* cls = nullptr;
-  const float* class_shade = nullptr;
+  const ShadeClass* classes = nullptr;
 };
 
 template <SurfaceTexture::Kind K, bool kPerPixelShade>
@@ -58,7 +59,7 @@ TANGO_SIMD_CLONES inline void shadeProceduralSpan(const PreparedTexture& tex, co
     for (int i = 0; i < n; ++i) fs[i] = texturePatternFromNoise<K>(tex, ns[i], ss[i], ts[i]);
     if constexpr (kPerPixelShade) {  // the products the uniform case makes once per span
       alignas(32) float shade[kChunk];
-      for (int i = 0; i < n; ++i) shade[i] = k.class_shade[k.cls[b + i]];
+      for (int i = 0; i < n; ++i) shade[i] = k.classes[k.cls[b + i]].shade;
       for (int ch = 0; ch < 3; ++ch)
         for (int i = 0; i < n; ++i) {
           const std::int32_t v =
