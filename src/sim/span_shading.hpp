@@ -56,20 +56,25 @@ TANGO_SIMD_CLONES inline void shadeProceduralSpan(const PreparedTexture& tex, co
       coarse[i] = j1 * kNoiseTableSize + i1;
     }
     for (int i = 0; i < n; ++i) ns[i] = 0.55f * table[fine[i]] + 0.45f * table[coarse[i]];
-    for (int i = 0; i < n; ++i) fs[i] = texturePatternFromNoise<K>(tex, ns[i], ss[i], ts[i]);
+    // Plain noise is its own pattern: no copy (which compiles to a slow-starting rep movs).
+    const float* pattern = ns;
+    if constexpr (K != SurfaceTexture::Kind::kNoise) {
+      for (int i = 0; i < n; ++i) fs[i] = texturePatternFromNoise<K>(tex, ns[i], ss[i], ts[i]);
+      pattern = fs;
+    }
     if constexpr (kPerPixelShade) {  // the products the uniform case makes once per span
       alignas(32) float shade[kChunk];
       for (int i = 0; i < n; ++i) shade[i] = k.classes[k.cls[b + i]].shade;
       for (int ch = 0; ch < 3; ++ch)
         for (int i = 0; i < n; ++i) {
           const std::int32_t v =
-              static_cast<std::int32_t>(k.base[ch] * shade[i] + fs[i] * (k.delta[ch] * shade[i]) + 0.5f);
+              static_cast<std::int32_t>(k.base[ch] * shade[i] + pattern[i] * (k.delta[ch] * shade[i]) + 0.5f);
           col[ch][i] = v < 255 ? v : 255;
         }
     } else {
       for (int ch = 0; ch < 3; ++ch)
         for (int i = 0; i < n; ++i) {  // clamp as integers: float min/max would branch here
-          const std::int32_t v = static_cast<std::int32_t>(k.base[ch] + fs[i] * k.delta[ch] + 0.5f);
+          const std::int32_t v = static_cast<std::int32_t>(k.base[ch] + pattern[i] * k.delta[ch] + 0.5f);
           col[ch][i] = v < 255 ? v : 255;
         }
     }
