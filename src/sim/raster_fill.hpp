@@ -21,7 +21,7 @@
 namespace tango::sim::raster {
 
 template <bool kRanked, int N>
-[[gnu::always_inline]] inline void fillPolygon(const Vec2f* poly, const KeyPlane& plane, std::int32_t tri,
+[[gnu::always_inline]] inline int fillPolygon(const Vec2f* poly, const KeyPlane& plane, std::int32_t tri,
                                                std::int32_t tag, int width, int height, float* key, std::int32_t* ids,
                                                std::int32_t* tags) {
   float area2 = 0.0f, y_lo = poly[0].y(), y_hi = poly[0].y();
@@ -32,7 +32,7 @@ template <bool kRanked, int N>
     y_lo = std::min(y_lo, p.y());
     y_hi = std::max(y_hi, p.y());
   }
-  if (!(area2 != 0.0f)) return;
+  if (!(area2 != 0.0f)) return 0;
   const float sign = area2 > 0.0f ? 1.0f : -1.0f;
   // Edge i: E(x, y) = A x + B y + C >= 0 inside; negating (A, B, C) is exact, so an edge
   // shared with a neighbour gives that neighbour the exact opposite function. On row y,
@@ -52,6 +52,7 @@ template <bool kRanked, int N>
   const int r0 = std::max(0, static_cast<int>(std::ceil(std::max(y_lo, -1.0f))));
   const int r1 = std::min(height - 1, static_cast<int>(std::floor(std::min(y_hi, static_cast<float>(height)))));
   const float x_max = static_cast<float>(width - 1);
+  int tested = 0;
   for (int r = r0; r <= r1; ++r) {
     // Column bounds without branches (the edge classes vary from triangle to triangle):
     // xl = max(0, left crossings), xr = min(width - 1, right crossings), by the comparisons
@@ -67,10 +68,12 @@ template <bool kRanked, int N>
     }
     if (empty || !(xl <= xr)) continue;
     const int c0 = static_cast<int>(std::ceil(xl)), c1 = static_cast<int>(std::floor(xr));
+    tested += c1 - c0 + 1;
     const float k_row = plane.kv * y + plane.k0, ku = plane.ku;
-    float* kr = key + static_cast<std::size_t>(r) * width;
-    std::int32_t* ir = ids + static_cast<std::size_t>(r) * width;
-    std::int32_t* tr = tags + static_cast<std::size_t>(r) * width;
+    // Distinct buffers: no run-time alias checks before the vector loop.
+    float* __restrict kr = key + static_cast<std::size_t>(r) * width;
+    std::int32_t* __restrict ir = ids + static_cast<std::size_t>(r) * width;
+    std::int32_t* __restrict tr = tags + static_cast<std::size_t>(r) * width;
     // Branch-free (bitwise tests, selects) so the loop vectorizes.
     for (int c = c0; c <= c1; ++c) {
       const float k = k_row + ku * static_cast<float>(c), old = kr[c];
@@ -81,17 +84,16 @@ template <bool kRanked, int N>
       tr[c] = nearer ? tag : tr[c];
     }
   }
+  return tested;
 }
 
-// fillPolygon for a polygon of n = 3 or 4 vertices.
+// fillPolygon for a polygon of n = 3 or 4 vertices. Both return the pixels they tested.
 template <bool kRanked>
-[[gnu::always_inline]] inline void fillConvex(const Vec2f* poly, int n, const KeyPlane& plane, std::int32_t tri,
+[[gnu::always_inline]] inline int fillConvex(const Vec2f* poly, int n, const KeyPlane& plane, std::int32_t tri,
                                               std::int32_t tag, int width, int height, float* key, std::int32_t* ids,
                                               std::int32_t* tags) {
-  if (n == 3)
-    fillPolygon<kRanked, 3>(poly, plane, tri, tag, width, height, key, ids, tags);
-  else
-    fillPolygon<kRanked, 4>(poly, plane, tri, tag, width, height, key, ids, tags);
+  return n == 3 ? fillPolygon<kRanked, 3>(poly, plane, tri, tag, width, height, key, ids, tags)
+                : fillPolygon<kRanked, 4>(poly, plane, tri, tag, width, height, key, ids, tags);
 }
 
 }  // namespace tango::sim::raster

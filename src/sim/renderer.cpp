@@ -31,6 +31,9 @@ constexpr int kMaxTopDownSide = 8192;  // pixels
 // early enough that what was drawn nearest first hides what lies behind it (clusters, and
 // the triangles of the clusters drawn, are tested against it), rarely enough to cost little.
 constexpr std::uint32_t kTileRebuildTriangles = 1024;
+// ... or each time the fill tested as many pixels as this fraction of the image (houses:
+// large triangles, few of them, and much of the screen filled after the first few).
+constexpr std::size_t kTileRebuildImageFraction = 2;
 // Slack on an occlusion test's nearest key: a triangle's key at a pixel is rounded from its
 // plane, so it may exceed the exact 1/z of its box's nearest corner by a few ulps.
 constexpr float kKeySlack = 1.0f + 1e-4f;
@@ -109,9 +112,9 @@ struct Renderer::Impl {
   // Rasterizes triangles [begin, end) of rs.tris whose view-space vertices are in scratch.cam
   // (kProjected: in front of the near plane, pixel coordinates in scratch.proj; triangles
   // whose pixel box holds no pixel centre are skipped before any set-up, and those that
-  // `tiles` (if not null) proves hidden before they are filled).
+  // `tiles` (if not null) proves hidden before they are filled). Returns the pixels tested.
   template <bool kRanked, bool kProjected = false, class View, class RankOf>
-  void drawTriangles(const View& view, Scratch& scratch, std::uint32_t begin, std::uint32_t end,
+  std::size_t drawTriangles(const View& view, Scratch& scratch, std::uint32_t begin, std::uint32_t end,
                      const RankOf& rank_of, const raster::TileKeys* tiles = nullptr) const;
   // The triangle a pixel's scratch.tri value names.
   const Tri& triOf(std::int32_t value) const {
@@ -136,11 +139,12 @@ struct Renderer::Impl {
 };
 
 template <bool kRanked, bool kProjected, class View, class RankOf>
-TANGO_SIMD_CLONES void Renderer::Impl::drawTriangles(const View& view, Scratch& scratch, std::uint32_t begin,
+TANGO_SIMD_CLONES std::size_t Renderer::Impl::drawTriangles(const View& view, Scratch& scratch, std::uint32_t begin,
                                                      std::uint32_t end, const RankOf& rank_of,
                                                      const raster::TileKeys* tiles) const {
   const bool cull = config.cull_back_faces;
   const float w = static_cast<float>(view.width), h = static_cast<float>(view.height);
+  std::size_t tested = 0;
   for (std::uint32_t k = begin; k < end; ++k) {
     const std::uint32_t ti = rank_of.triangle(k);
     const Tri& t = rs.tris[ti];
@@ -174,9 +178,11 @@ TANGO_SIMD_CLONES void Renderer::Impl::drawTriangles(const View& view, Scratch& 
       if (m < 3) continue;
     }
     const std::int32_t cls = cull ? t.shade_class : -1;  // two-sided shading: per triangle
-    raster::fillConvex<kRanked>(poly, m, plane, rank_of.rank(k, t), cls, view.width, view.height, scratch.key.data(),
-                                scratch.tri.data(), scratch.cls.data());
+    tested += static_cast<std::size_t>(raster::fillConvex<kRanked>(poly, m, plane, rank_of.rank(k, t), cls, view.width,
+                                                                   view.height, scratch.key.data(), scratch.tri.data(),
+                                                                   scratch.cls.data()));
   }
+  return tested;
 }
 
 template <class View>
@@ -231,6 +237,8 @@ void Renderer::Impl::rasterizeClusters(const View& view, Scratch& scratch) const
   if (rs.bvh.empty()) return;
   bool tiles_built = false;
   std::uint32_t drawn = 0, next_build = kTileRebuildTriangles;
+  const std::size_t rebuild_pixels = static_cast<std::size_t>(view.width) * view.height / kTileRebuildImageFraction;
+  std::size_t tested = 0, next_build_tested = rebuild_pixels;
   // Hidden: the box (grown by a pixel) lies behind every tile it covers.
   auto hidden = [&](const Eigen::AlignedBox3f& box) {
     if (!View::kOcclusionCulling || !tiles_built) return false;
@@ -268,16 +276,17 @@ void Renderer::Impl::rasterizeClusters(const View& view, Scratch& scratch) const
     for (std::uint32_t v = cluster.vert_begin; v < cluster.vert_end; ++v) scratch.cam[v] = view.toView(rs.verts[v]);
     if (view.boxInFront(cluster.box)) {
       for (std::uint32_t v = cluster.vert_begin; v < cluster.vert_end; ++v) scratch.proj[v] = view.project(scratch.cam[v]);
-      drawTriangles<true, true>(view, scratch, cluster.tri_begin, cluster.tri_end, ranks,
-                                View::kOcclusionCulling && tiles_built ? &scratch.tiles : nullptr);
+      tested += drawTriangles<true, true>(view, scratch, cluster.tri_begin, cluster.tri_end, ranks,
+                                          View::kOcclusionCulling && tiles_built ? &scratch.tiles : nullptr);
     } else {
-      drawTriangles<true>(view, scratch, cluster.tri_begin, cluster.tri_end, ranks);
+      tested += drawTriangles<true>(view, scratch, cluster.tri_begin, cluster.tri_end, ranks);
     }
     drawn += cluster.tri_end - cluster.tri_begin;
-    if (View::kOcclusionCulling && drawn >= next_build) {
+    if (View::kOcclusionCulling && (drawn >= next_build || tested >= next_build_tested)) {
       scratch.tiles.build(scratch.key.data(), view.width, view.height);
       tiles_built = true;
       next_build = drawn + kTileRebuildTriangles;
+      next_build_tested = tested + rebuild_pixels;
     }
   }
 }
