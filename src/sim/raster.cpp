@@ -43,17 +43,6 @@ PerspectiveView::PerspectiveView(const Eigen::Isometry3d& world_from_camera, con
   ray0 = (r_wc.col(2) - r_wc.col(0) * (k.cx / k.fx) - r_wc.col(1) * (k.cy / k.fy)).cast<float>();
 }
 
-bool PerspectiveView::keyPlane(const Vec3f& n, float d, KeyPlane& out) const {
-  // Camera-frame plane n_c · x = d_c; along the ray z (x', y', 1): 1/z = n_c·(x', y', 1) / d_c.
-  const Vec3f nc = camera_from_world * n;
-  const float dc = d - n.dot(origin);
-  if (!(std::abs(dc) > 1e-7f)) return false;
-  out.ku = nc.x() / (fx * dc);
-  out.kv = nc.y() / (fy * dc);
-  out.k0 = (nc.z() - nc.x() * cx / fx - nc.y() * cy / fy) / dc;
-  return true;
-}
-
 int PerspectiveView::clipAndProject(const Vec3f tri[3], Vec2f out[4]) const {
   Vec3f clipped[4];
   const int n = clipNear(tri, near, clipped);
@@ -122,13 +111,6 @@ TANGO_SIMD_CLONES void TileKeys::build(const float* key, int width, int height) 
       tiles[tx] = m;
     }
   }
-}
-
-bool TileKeys::hides(int c0, int r0, int c1, int r1, float max_key) const {
-  for (int ty = r0 / kTile; ty <= r1 / kTile; ++ty)
-    for (int tx = c0 / kTile; tx <= c1 / kTile; ++tx)
-      if (!(min_key[static_cast<std::size_t>(ty) * tiles_x + tx] > max_key)) return false;
-  return true;
 }
 
 TopDownView::TopDownView(float x_min_, float z_min_, float metres_per_pixel, float max_height_, int width_, int height_)

@@ -44,7 +44,12 @@ struct TileKeys {
   std::vector<float> min_key;
   void build(const float* key, int width, int height);
   // Hidden: every tile meeting pixels [c0, c1] x [r0, r1] already holds keys > max_key.
-  bool hides(int c0, int r0, int c1, int r1, float max_key) const;
+  bool hides(int c0, int r0, int c1, int r1, float max_key) const {
+    for (int ty = r0 / kTile; ty <= r1 / kTile; ++ty)
+      for (int tx = c0 / kTile; tx <= c1 / kTile; ++tx)
+        if (!(min_key[static_cast<std::size_t>(ty) * tiles_x + tx] > max_key)) return false;
+    return true;
+  }
   // Hidden: a polygon of this plane that can only take pixels of [c0, c1] x [r0, r1] (within
   // the image) has a key below what they hold at each. The plane's largest key over the
   // rectangle is bounded with room for the rounding of the fill's per-pixel key (a few ulps
@@ -74,7 +79,17 @@ struct PerspectiveView {
   Vec3f toView(const Vec3f& p) const { return camera_from_world * p + translation; }
   // > 0 when the camera is on the front side of the plane n·p = d (0: in the plane).
   float frontSide(const Vec3f& n, float d) const { return n.dot(origin) - d; }
-  bool keyPlane(const Vec3f& n, float d, KeyPlane& out) const;
+  // Inline: it runs once per triangle drawn, in the CPU clones of the triangle loop.
+  bool keyPlane(const Vec3f& n, float d, KeyPlane& out) const {
+    // Camera-frame plane n_c · x = d_c; along the ray z (x', y', 1): 1/z = n_c·(x', y', 1) / d_c.
+    const Vec3f nc = camera_from_world * n;
+    const float dc = d - n.dot(origin);
+    if (!(std::abs(dc) > 1e-7f)) return false;
+    out.ku = nc.x() / (fx * dc);
+    out.kv = nc.y() / (fy * dc);
+    out.k0 = (nc.z() - nc.x() * cx / fx - nc.y() * cy / fy) / dc;
+    return true;
+  }
   // Pixel coordinates of a view point in front of the near plane (clipAndProject's formula).
   Vec2f project(const Vec3f& p) const {
     const float iz = 1.0f / p.z();

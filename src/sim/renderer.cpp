@@ -322,28 +322,30 @@ void Renderer::render(const Pose& pose, const CameraConfig& camera, Observation&
     const std::int32_t* cls = scratch.cls.data() + static_cast<std::size_t>(r) * k.width;
     const Vec3f ray_row = view.ray0 + view.ray_dv * static_cast<float>(r);
     for (int c = 0; c < k.width;) {
-      const std::int32_t t = tri[c];
+      const std::int32_t t = tri[c], c_cls = cls[c];
       int e = c + 1;
-      while (e < k.width && tri[e] == t) ++e;
       if (t < 0) {
+        while (e < k.width && tri[e] < 0) ++e;
         std::fill(rgb + 3 * c, rgb + 3 * e, std::uint8_t{0});
         std::fill(depth + c, depth + e, 0.0f);
         std::fill(ids + c, ids + e, 0);
-      } else {
-        // Neighbouring triangles of the same shade group (dense meshes: runs of a pixel or
-        // two each) join the span: a procedural span's pixels depend only on the group and
-        // each pixel's shade.
-        if (const std::int32_t c_cls = cls[c]; c_cls >= 0) {
-          const raster::ShadeClass& sc = im.rs.shade_classes[static_cast<std::size_t>(c_cls)];
-          bool mixed = false;
-          for (; e < k.width && cls[e] >= 0 && im.rs.shade_classes[static_cast<std::size_t>(cls[e])].group == sc.group;
-               ++e)
-            mixed = mixed || cls[e] != c_cls;
-          im.shadeProcedural(view, sc.inst, sc.axis, sc.shade, ray_row, key, mixed ? cls : nullptr, c, e, max_depth,
-                             rgb, depth, ids);
-        } else {
-          im.shadeSpan(view, im.triOf(t), ray_row, key, c, e, max_depth, rgb, depth, ids);
+      } else if (c_cls >= 0) {
+        // Neighbouring procedural triangles of one shade group (dense meshes: runs of a
+        // pixel or two each) join the span: its pixels depend only on the group and each
+        // pixel's shade. (Pixels seeing nothing or an attribute triangle have class -1.)
+        const raster::ShadeClass& sc = im.rs.shade_classes[static_cast<std::size_t>(c_cls)];
+        bool mixed = false;
+        for (; e < k.width; ++e) {
+          const std::int32_t e_cls = cls[e];
+          if (e_cls == c_cls) continue;
+          if (e_cls < 0 || im.rs.shade_classes[static_cast<std::size_t>(e_cls)].group != sc.group) break;
+          mixed = true;
         }
+        im.shadeProcedural(view, sc.inst, sc.axis, sc.shade, ray_row, key, mixed ? cls : nullptr, c, e, max_depth, rgb,
+                           depth, ids);
+      } else {
+        while (e < k.width && tri[e] == t) ++e;
+        im.shadeSpan(view, im.triOf(t), ray_row, key, c, e, max_depth, rgb, depth, ids);
       }
       c = e;
     }
