@@ -188,9 +188,9 @@ TANGO_SIMD_CLONES std::size_t Renderer::Impl::drawTriangles(const View& view, Sc
 template <class View>
 void Renderer::Impl::rasterize(const View& view, Scratch& scratch) const {
   const std::size_t n = static_cast<std::size_t>(view.width) * view.height;
-  scratch.key.assign(n, View::kEmptyKey);
-  scratch.tri.assign(n, -1);
-  scratch.cls.assign(n, -1);
+  scratch.key.assign(n + raster::kFillPadding, View::kEmptyKey);
+  scratch.tri.assign(n + raster::kFillPadding, -1);
+  scratch.cls.assign(n + raster::kFillPadding, -1);
   if (scratch.cam.size() < rs.verts.size()) scratch.cam.resize(rs.verts.size());
   if (config.cluster_culling && scratch.proj.size() < rs.verts.size()) scratch.proj.resize(rs.verts.size());
   if (config.cluster_culling)
