@@ -221,19 +221,24 @@ RenderScene::RenderScene(const Scene& s, float ambient, float diffuse) {
     inst.vert_end = static_cast<std::uint32_t>(verts.size());
     insts.push_back(std::move(inst));
   }
-  // Procedural triangles that shade alike share a class: a shading span may cross them.
+  // Procedural triangles that shade alike share a class. Classes are numbered in (inst,
+  // axis, shade) order, so those of a group (inst, axis) are one range of numbers.
   std::map<std::tuple<std::uint32_t, std::uint8_t, float>, std::int32_t> classes;
-  std::map<std::pair<std::uint32_t, std::uint8_t>, std::int32_t> groups;
-  for (Tri& t : tris) {
-    if (t.attr != Tri::kNoAttr) continue;
-    const auto [it, added] =
-        classes.emplace(std::make_tuple(t.inst, t.axis, t.shade_front), static_cast<std::int32_t>(classes.size()));
-    t.shade_class = it->second;
-    if (!added) continue;
-    const std::int32_t group =
-        groups.emplace(std::make_pair(t.inst, t.axis), static_cast<std::int32_t>(groups.size())).first->second;
-    shade_classes.push_back(ShadeClass{t.inst, group, t.shade_front, t.axis});
+  for (const Tri& t : tris)
+    if (t.attr == Tri::kNoAttr) classes.emplace(std::make_tuple(t.inst, t.axis, t.shade_front), 0);
+  for (auto& [k, number] : classes) {
+    const auto [inst_index, axis, shade] = k;
+    number = static_cast<std::int32_t>(shade_classes.size());
+    const bool same_group = !shade_classes.empty() && shade_classes.back().inst == inst_index &&
+                            shade_classes.back().axis == axis;
+    shade_classes.push_back(ShadeClass{inst_index, same_group ? shade_classes.back().group_begin : number, 0, shade, axis});
   }
+  for (std::size_t c = shade_classes.size(); c-- > 0;) {  // group ends, from each group's last class
+    const bool last = c + 1 == shade_classes.size() || shade_classes[c + 1].group_begin != shade_classes[c].group_begin;
+    shade_classes[c].group_end = last ? static_cast<std::int32_t>(c + 1) : shade_classes[c + 1].group_end;
+  }
+  for (Tri& t : tris)
+    if (t.attr == Tri::kNoAttr) t.shade_class = classes.at(std::make_tuple(t.inst, t.axis, t.shade_front));
   tri_of_rank.resize(tris.size());
   for (std::size_t t = 0; t < tris.size(); ++t) tri_of_rank[tris[t].rank] = static_cast<std::uint32_t>(t);
   std::vector<Eigen::AlignedBox3f> boxes(clusters.size());

@@ -69,12 +69,15 @@ struct Cluster {
 
 // What shading needs of a procedural triangle (front side), shared by the triangles of a
 // class, so that shading a pixel needs no triangle lookup. A shading span may cross the
-// classes of one group (equal inst and axis), shading pixel by pixel.
+// classes of one group (equal inst and axis), shading pixel by pixel; a group's classes
+// are the numbers [group_begin, group_end).
 struct ShadeClass {
-  std::uint32_t inst = 0;   // into RenderScene::insts
-  std::int32_t group = 0;   // equal for equal (inst, axis)
-  float shade = 1;          // Tri::shade_front
-  std::uint8_t axis = 1;    // Tri::axis
+  std::uint32_t inst = 0;        // into RenderScene::insts
+  std::int32_t group_begin = 0;  // its group's classes
+  std::int32_t group_end = 0;
+  float shade = 1;               // Tri::shade_front
+  std::uint8_t axis = 1;         // Tri::axis
+  bool sameGroup(std::int32_t shade_class) const { return shade_class >= group_begin && shade_class < group_end; }
 };
 
 struct BvhNode {

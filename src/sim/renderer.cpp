@@ -335,12 +335,7 @@ void Renderer::render(const Pose& pose, const CameraConfig& camera, Observation&
         // pixel's shade. (Pixels seeing nothing or an attribute triangle have class -1.)
         const raster::ShadeClass& sc = im.rs.shade_classes[static_cast<std::size_t>(c_cls)];
         bool mixed = false;
-        for (; e < k.width; ++e) {
-          const std::int32_t e_cls = cls[e];
-          if (e_cls == c_cls) continue;
-          if (e_cls < 0 || im.rs.shade_classes[static_cast<std::size_t>(e_cls)].group != sc.group) break;
-          mixed = true;
-        }
+        for (; e < k.width && sc.sameGroup(cls[e]); ++e) mixed = mixed || cls[e] != c_cls;
         im.shadeProcedural(view, sc.inst, sc.axis, sc.shade, ray_row, key, mixed ? cls : nullptr, c, e, max_depth, rgb,
                            depth, ids);
       } else {

@@ -105,5 +105,32 @@ TEST(RenderScene, ClustersPartitionEachInstanceAndRanksFollowTheSceneOrder) {
   EXPECT_EQ(rs.bvh.size(), 2 * rs.clusters.size() - 1);
 }
 
+TEST(RenderScene, ShadeClassesGroupByInstanceAndAxisInRanges) {
+  // Dense: subdivided walls' normals differ in the last bits, so one (instance, axis) has
+  // several shades: groups of more than one class.
+  const Scene scene = subdivideScene(generateHouse(2), 0.3);
+  const RenderScene rs(scene, 0.35f, 0.65f);
+  ASSERT_FALSE(rs.shade_classes.empty());
+  bool multi_class_group = false;
+  for (std::size_t c = 0; c < rs.shade_classes.size(); ++c) {
+    const ShadeClass& sc = rs.shade_classes[c];
+    ASSERT_TRUE(sc.sameGroup(static_cast<std::int32_t>(c)));
+    EXPECT_FALSE(sc.sameGroup(-1));  // pixels of no class (nothing, attribute textures) never join
+    multi_class_group = multi_class_group || sc.group_end - sc.group_begin > 1;
+    for (std::int32_t o = 0; o < static_cast<std::int32_t>(rs.shade_classes.size()); ++o) {
+      const ShadeClass& other = rs.shade_classes[static_cast<std::size_t>(o)];
+      EXPECT_EQ(sc.sameGroup(o), other.inst == sc.inst && other.axis == sc.axis) << c << " vs " << o;
+    }
+  }
+  EXPECT_TRUE(multi_class_group);
+  for (const Tri& t : rs.tris) {
+    ASSERT_GE(t.shade_class, 0);  // all procedural
+    const ShadeClass& sc = rs.shade_classes[static_cast<std::size_t>(t.shade_class)];
+    EXPECT_EQ(sc.inst, t.inst);
+    EXPECT_EQ(sc.axis, t.axis);
+    EXPECT_EQ(sc.shade, t.shade_front);
+  }
+}
+
 }  // namespace
 }  // namespace tango::sim::raster
