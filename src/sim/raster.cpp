@@ -89,12 +89,18 @@ bool PerspectiveView::screenBounds(const Eigen::AlignedBox3f& box, int& c0, int&
   return c0 <= c1 && r0 <= r1;
 }
 
-TANGO_SIMD_CLONES void TileKeys::build(const float* key, int width, int height) {
+void TileKeys::build(const float* key, int width, int height) {
   tiles_x = (width + kTile - 1) / kTile;
   tiles_y = (height + kTile - 1) / kTile;
   min_key.assign(static_cast<std::size_t>(tiles_x) * tiles_y, std::numeric_limits<float>::max());
-  std::vector<float> column_min(static_cast<std::size_t>(width));
-  for (int ty = 0; ty < tiles_y; ++ty) {
+  update(key, width, height, 0, height - 1);
+}
+
+TANGO_SIMD_CLONES void TileKeys::update(const float* key, int width, int height, int row_lo, int row_hi) {
+  row_lo = std::max(0, row_lo), row_hi = std::min(row_hi, height - 1);
+  if (row_lo > row_hi) return;
+  column_min.resize(static_cast<std::size_t>(width));
+  for (int ty = row_lo / kTile; ty <= row_hi / kTile; ++ty) {
     // Min over the tile's rows per column (vectorized), then over each tile's columns.
     const int r0 = ty * kTile, r1 = std::min(height, r0 + kTile);
     std::copy(key + static_cast<std::size_t>(r0) * width, key + static_cast<std::size_t>(r0 + 1) * width,

@@ -42,7 +42,11 @@ constexpr int kTile = 8;
 struct TileKeys {
   int tiles_x = 0, tiles_y = 0;
   std::vector<float> min_key;
+  std::vector<float> column_min;  // update()'s scratch
   void build(const float* key, int width, int height);
+  // Updates the tiles of pixel rows [row_lo, row_hi] (none if row_lo > row_hi) of a buffer
+  // built for this image size: enough when no other row changed since.
+  void update(const float* key, int width, int height, int row_lo, int row_hi);
   // Hidden: every tile meeting pixels [c0, c1] x [r0, r1] already holds keys > max_key.
   bool hides(int c0, int r0, int c1, int r1, float max_key) const {
     for (int ty = r0 / kTile; ty <= r1 / kTile; ++ty)

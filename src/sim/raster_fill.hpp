@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 
 #include "sim/raster.hpp"
 
@@ -77,8 +78,18 @@ template <bool kRanked>
   }
 }
 
+// What a fill tested: pixels, and the rows they lie in (none: row_lo > row_hi).
+struct FillCount {
+  int pixels = 0, row_lo = std::numeric_limits<int>::max(), row_hi = -1;
+  void add(const FillCount& o) {
+    pixels += o.pixels;
+    row_lo = std::min(row_lo, o.row_lo);
+    row_hi = std::max(row_hi, o.row_hi);
+  }
+};
+
 template <bool kRanked, int N>
-[[gnu::always_inline]] inline int fillPolygon(const Vec2f* poly, const KeyPlane& plane, std::int32_t tri,
+[[gnu::always_inline]] inline FillCount fillPolygon(const Vec2f* poly, const KeyPlane& plane, std::int32_t tri,
                                                std::int32_t tag, int width, int height, float* key, std::int32_t* ids,
                                                std::int32_t* tags) {
   float area2 = 0.0f, y_lo = poly[0].y(), y_hi = poly[0].y();
@@ -89,7 +100,7 @@ template <bool kRanked, int N>
     y_lo = std::min(y_lo, p.y());
     y_hi = std::max(y_hi, p.y());
   }
-  if (!(area2 != 0.0f)) return 0;
+  if (!(area2 != 0.0f)) return {};
   const float sign = area2 > 0.0f ? 1.0f : -1.0f;
   // Edge i: E(x, y) = A x + B y + C >= 0 inside; negating (A, B, C) is exact, so an edge
   // shared with a neighbour gives that neighbour the exact opposite function. On row y,
@@ -109,7 +120,7 @@ template <bool kRanked, int N>
   const int r0 = std::max(0, static_cast<int>(std::ceil(std::max(y_lo, -1.0f))));
   const int r1 = std::min(height - 1, static_cast<int>(std::floor(std::min(y_hi, static_cast<float>(height)))));
   const float x_max = static_cast<float>(width - 1);
-  int tested = 0;
+  FillCount tested;
   for (int rb = r0; rb <= r1; rb += kLanes) {
     // Column bounds of eight rows at once: xl = max(0, left crossings), xr = min(width - 1,
     // right crossings), by the comparisons std::max and std::min make, edge by edge.
@@ -133,7 +144,8 @@ template <bool kRanked, int N>
     for (int j = 0; j < rows; ++j) {
       if (c0s[j] > c1s[j]) continue;
       const int r = rb + j;
-      tested += c1s[j] - c0s[j] + 1;
+      tested.pixels += c1s[j] - c0s[j] + 1;
+      tested.row_lo = std::min(tested.row_lo, r), tested.row_hi = r;
       const float k_row = plane.kv * static_cast<float>(r) + plane.k0;
       const std::size_t row = static_cast<std::size_t>(r) * width;
       fillRow<kRanked>(key + row, ids + row, tags + row, c0s[j], c1s[j], k_row, plane.ku, tri, tag);
@@ -142,9 +154,9 @@ template <bool kRanked, int N>
   return tested;
 }
 
-// fillPolygon for a polygon of n = 3 or 4 vertices. Both return the pixels they tested.
+// fillPolygon for a polygon of n = 3 or 4 vertices.
 template <bool kRanked>
-[[gnu::always_inline]] inline int fillConvex(const Vec2f* poly, int n, const KeyPlane& plane, std::int32_t tri,
+[[gnu::always_inline]] inline FillCount fillConvex(const Vec2f* poly, int n, const KeyPlane& plane, std::int32_t tri,
                                               std::int32_t tag, int width, int height, float* key, std::int32_t* ids,
                                               std::int32_t* tags) {
   return n == 3 ? fillPolygon<kRanked, 3>(poly, plane, tri, tag, width, height, key, ids, tags)

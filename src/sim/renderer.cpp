@@ -112,9 +112,9 @@ struct Renderer::Impl {
   // Rasterizes triangles [begin, end) of rs.tris whose view-space vertices are in scratch.cam
   // (kProjected: in front of the near plane, pixel coordinates in scratch.proj; triangles
   // whose pixel box holds no pixel centre are skipped before any set-up, and those that
-  // `tiles` (if not null) proves hidden before they are filled). Returns the pixels tested.
+  // `tiles` (if not null) proves hidden before they are filled). Returns what it tested.
   template <bool kRanked, bool kProjected = false, class View, class RankOf>
-  std::size_t drawTriangles(const View& view, Scratch& scratch, std::uint32_t begin, std::uint32_t end,
+  raster::FillCount drawTriangles(const View& view, Scratch& scratch, std::uint32_t begin, std::uint32_t end,
                      const RankOf& rank_of, const raster::TileKeys* tiles = nullptr) const;
   // The triangle a pixel's scratch.tri value names.
   const Tri& triOf(std::int32_t value) const {
@@ -139,12 +139,12 @@ struct Renderer::Impl {
 };
 
 template <bool kRanked, bool kProjected, class View, class RankOf>
-TANGO_SIMD_CLONES std::size_t Renderer::Impl::drawTriangles(const View& view, Scratch& scratch, std::uint32_t begin,
+TANGO_SIMD_CLONES raster::FillCount Renderer::Impl::drawTriangles(const View& view, Scratch& scratch, std::uint32_t begin,
                                                      std::uint32_t end, const RankOf& rank_of,
                                                      const raster::TileKeys* tiles) const {
   const bool cull = config.cull_back_faces;
   const float w = static_cast<float>(view.width), h = static_cast<float>(view.height);
-  std::size_t tested = 0;
+  raster::FillCount tested;
   for (std::uint32_t k = begin; k < end; ++k) {
     const std::uint32_t ti = rank_of.triangle(k);
     const Tri& t = rs.tris[ti];
@@ -178,9 +178,8 @@ TANGO_SIMD_CLONES std::size_t Renderer::Impl::drawTriangles(const View& view, Sc
       if (m < 3) continue;
     }
     const std::int32_t cls = cull ? t.shade_class : -1;  // two-sided shading: per triangle
-    tested += static_cast<std::size_t>(raster::fillConvex<kRanked>(poly, m, plane, rank_of.rank(k, t), cls, view.width,
-                                                                   view.height, scratch.key.data(), scratch.tri.data(),
-                                                                   scratch.cls.data()));
+    tested.add(raster::fillConvex<kRanked>(poly, m, plane, rank_of.rank(k, t), cls, view.width, view.height,
+                                           scratch.key.data(), scratch.tri.data(), scratch.cls.data()));
   }
   return tested;
 }
@@ -239,6 +238,7 @@ void Renderer::Impl::rasterizeClusters(const View& view, Scratch& scratch) const
   std::uint32_t drawn = 0, next_build = kTileRebuildTriangles;
   const std::size_t rebuild_pixels = static_cast<std::size_t>(view.width) * view.height / kTileRebuildImageFraction;
   std::size_t tested = 0, next_build_tested = rebuild_pixels;
+  raster::FillCount since_build;  // rows changed since the last build: the tiles to update
   // Hidden: the box (grown by a pixel) lies behind every tile it covers.
   auto hidden = [&](const Eigen::AlignedBox3f& box) {
     if (!View::kOcclusionCulling || !tiles_built) return false;
@@ -276,15 +276,21 @@ void Renderer::Impl::rasterizeClusters(const View& view, Scratch& scratch) const
     for (std::uint32_t v = cluster.vert_begin; v < cluster.vert_end; ++v) scratch.cam[v] = view.toView(rs.verts[v]);
     if (view.boxInFront(cluster.box)) {
       for (std::uint32_t v = cluster.vert_begin; v < cluster.vert_end; ++v) scratch.proj[v] = view.project(scratch.cam[v]);
-      tested += drawTriangles<true, true>(view, scratch, cluster.tri_begin, cluster.tri_end, ranks,
-                                          View::kOcclusionCulling && tiles_built ? &scratch.tiles : nullptr);
+      since_build.add(drawTriangles<true, true>(view, scratch, cluster.tri_begin, cluster.tri_end, ranks,
+                                                View::kOcclusionCulling && tiles_built ? &scratch.tiles : nullptr));
     } else {
-      tested += drawTriangles<true>(view, scratch, cluster.tri_begin, cluster.tri_end, ranks);
+      since_build.add(drawTriangles<true>(view, scratch, cluster.tri_begin, cluster.tri_end, ranks));
     }
     drawn += cluster.tri_end - cluster.tri_begin;
-    if (View::kOcclusionCulling && (drawn >= next_build || tested >= next_build_tested)) {
-      scratch.tiles.build(scratch.key.data(), view.width, view.height);
+    if (View::kOcclusionCulling &&
+        (drawn >= next_build || tested + static_cast<std::size_t>(since_build.pixels) >= next_build_tested)) {
+      if (tiles_built)
+        scratch.tiles.update(scratch.key.data(), view.width, view.height, since_build.row_lo, since_build.row_hi);
+      else
+        scratch.tiles.build(scratch.key.data(), view.width, view.height);
       tiles_built = true;
+      tested += static_cast<std::size_t>(since_build.pixels);
+      since_build = {};
       next_build = drawn + kTileRebuildTriangles;
       next_build_tested = tested + rebuild_pixels;
     }
