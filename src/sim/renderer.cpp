@@ -1,12 +1,12 @@
 // Deferred z-buffer rasterizer. Pass 1 rasterizes every visible triangle into a "key"
 // buffer (a value affine in screen space that grows towards the viewer: 1/z for the
 // pinhole camera, height for the top-down view) and a triangle-rank buffer, by
-// scanline spans from edge functions. Depth comes from the triangle's plane, not from
-// interpolated vertex values, so it is exact for planes however they are clipped.
-// Pass 2 shades each pixel once from the world point it sees, span by span (runs of
-// one triangle along a row; span_shading.hpp). Clusters of triangles (render_scene.hpp)
-// are culled against the frustum and, for pinhole views, against a coarse tile buffer
-// of what was drawn, visiting the nearest first. The older instance culling (whole
+// scanline spans from edge functions (raster_fill.hpp). Depth comes from the triangle's
+// plane, not from interpolated vertex values, so it is exact for planes however they are
+// clipped. Pass 2 shades each pixel once from the world point it sees, span by span
+// (frame_shading.hpp). Clusters of triangles (render_scene.hpp) are culled against the
+// frustum and, for pinhole views, against a coarse tile buffer of what was drawn,
+// visiting the nearest first; so are the triangles of the clusters drawn. The older instance culling (whole
 // instances; the room around the camera drawn first as the occluder) stays selectable:
 // both give the same images, because equal keys go to the lower rank either way.
 #include "sim/renderer.hpp"
@@ -19,7 +19,7 @@
 #include "sim/raster.hpp"
 #include "sim/raster_fill.hpp"
 #include "sim/render_scene.hpp"
-#include "sim/span_shading.hpp"
+#include "sim/frame_shading.hpp"
 #include "sim/texture.hpp"
 
 namespace tango::sim {
@@ -56,21 +56,6 @@ struct Scratch {
 Scratch& threadScratch() {
   thread_local Scratch s;
   return s;
-}
-
-// shadeProceduralSpan for the texture's kind.
-template <bool kPerPixelShade>
-void shadeTexture(const PreparedTexture& tex, const raster::SpanConstants& k, const float* key, int c0, int c1,
-                     std::uint8_t* rgb, float* depth, std::int32_t* ids) {
-  using Kind = SurfaceTexture::Kind;
-  using raster::shadeProceduralSpan;
-  switch (tex.kind) {
-    case Kind::kStripes: shadeProceduralSpan<Kind::kStripes, kPerPixelShade>(tex, k, key, c0, c1, rgb, depth, ids); break;
-    case Kind::kChecker: shadeProceduralSpan<Kind::kChecker, kPerPixelShade>(tex, k, key, c0, c1, rgb, depth, ids); break;
-    case Kind::kWood: shadeProceduralSpan<Kind::kWood, kPerPixelShade>(tex, k, key, c0, c1, rgb, depth, ids); break;
-    case Kind::kSpots: shadeProceduralSpan<Kind::kSpots, kPerPixelShade>(tex, k, key, c0, c1, rgb, depth, ids); break;
-    default: shadeProceduralSpan<Kind::kNoise, kPerPixelShade>(tex, k, key, c0, c1, rgb, depth, ids); break;
-  }
 }
 
 void allocate(cv::Mat& m, int rows, int cols, int type) {
@@ -116,26 +101,12 @@ struct Renderer::Impl {
   template <bool kRanked, bool kProjected = false, class View, class RankOf>
   raster::FillCount drawTriangles(const View& view, Scratch& scratch, std::uint32_t begin, std::uint32_t end,
                      const RankOf& rank_of, const raster::TileKeys* tiles = nullptr) const;
-  // The triangle a pixel's scratch.tri value names.
-  const Tri& triOf(std::int32_t value) const {
-    const auto n = static_cast<std::int32_t>(rs.tris.size());
-    return rs.byRank(static_cast<std::uint32_t>(value >= n ? value - n : value));
-  }
   // Pinhole views draw the instances around the viewer first: on equal depth their
   // triangles win, as if they were drawn first (ranks of the others are offset).
   template <class View>
   std::int32_t rankOffset(const View& view, const raster::Inst& inst) const {
     return View::kOcclusionCulling && !view.surrounds(inst.box) ? static_cast<std::int32_t>(rs.tris.size()) : 0;
   }
-  // Shades pixels [c0, c1) of one row that all see triangle t (pinhole view).
-  void shadeSpan(const raster::PerspectiveView& view, const Tri& t, const Vec3f& ray_row, const float* key, int c0,
-                 int c1, float max_depth, std::uint8_t* rgb, float* depth, std::int32_t* ids) const;
-  // Shades pixels [c0, c1) of one row that all see procedural triangles of one instance and
-  // texture plane axis, with `shade`, or pixel by pixel that of their class in `cls` (the
-  // row's shade classes) if not null.
-  void shadeProcedural(const raster::PerspectiveView& view, std::uint32_t inst, int axis, float shade,
-                       const Vec3f& ray_row, const float* key, const std::int32_t* cls, int c0, int c1,
-                       float max_depth, std::uint8_t* rgb, float* depth, std::int32_t* ids) const;
 };
 
 template <bool kRanked, bool kProjected, class View, class RankOf>
@@ -317,80 +288,9 @@ void Renderer::render(const Pose& pose, const CameraConfig& camera, Observation&
   allocate(out.rgb, k.height, k.width, CV_8UC3);
   allocate(out.depth, k.height, k.width, CV_32FC1);
   allocate(out.instances, k.height, k.width, CV_32SC1);
-  const float max_depth = static_cast<float>(camera.max_depth_m);
-  const Impl& im = *impl_;
-  for (int r = 0; r < k.height; ++r) {
-    auto* rgb = out.rgb.ptr<std::uint8_t>(r);
-    auto* depth = out.depth.ptr<float>(r);
-    auto* ids = out.instances.ptr<std::int32_t>(r);
-    const float* key = scratch.key.data() + static_cast<std::size_t>(r) * k.width;
-    const std::int32_t* tri = scratch.tri.data() + static_cast<std::size_t>(r) * k.width;
-    const std::int32_t* cls = scratch.cls.data() + static_cast<std::size_t>(r) * k.width;
-    const Vec3f ray_row = view.ray0 + view.ray_dv * static_cast<float>(r);
-    for (int c = 0; c < k.width;) {
-      const std::int32_t t = tri[c], c_cls = cls[c];
-      int e = c + 1;
-      if (t < 0) {
-        while (e < k.width && tri[e] < 0) ++e;
-        std::fill(rgb + 3 * c, rgb + 3 * e, std::uint8_t{0});
-        std::fill(depth + c, depth + e, 0.0f);
-        std::fill(ids + c, ids + e, 0);
-      } else if (c_cls >= 0) {
-        // Neighbouring procedural triangles of one shade group (dense meshes: runs of a
-        // pixel or two each) join the span: its pixels depend only on the group and each
-        // pixel's shade. (Pixels seeing nothing or an attribute triangle have class -1.)
-        const raster::ShadeClass& sc = im.rs.shade_classes[static_cast<std::size_t>(c_cls)];
-        bool mixed = false;
-        for (; e < k.width && sc.sameGroup(cls[e]); ++e) mixed = mixed || cls[e] != c_cls;
-        im.shadeProcedural(view, sc.inst, sc.axis, sc.shade, ray_row, key, mixed ? cls : nullptr, c, e, max_depth, rgb,
-                           depth, ids);
-      } else {
-        while (e < k.width && tri[e] == t) ++e;
-        im.shadeSpan(view, im.triOf(t), ray_row, key, c, e, max_depth, rgb, depth, ids);
-      }
-      c = e;
-    }
-  }
-}
-
-void Renderer::Impl::shadeSpan(const raster::PerspectiveView& view, const Tri& t, const Vec3f& ray_row,
-                               const float* key, int c0, int c1, float max_depth, std::uint8_t* rgb, float* depth,
-                               std::int32_t* ids) const {
-  const bool front = config.cull_back_faces || view.frontSide(t.n, t.d) > 0.0f;
-  if (t.attr == Tri::kNoAttr) {
-    shadeProcedural(view, t.inst, t.axis, front ? t.shade_front : t.shade_back, ray_row, key, nullptr, c0, c1,
-                    max_depth, rgb, depth, ids);
-    return;
-  }
-  const std::int32_t id = rs.insts[t.inst].id;
-  for (int c = c0; c < c1; ++c) {  // vertex colours / images: per pixel
-    const float z = 1.0f / key[c];
-    const Vec3f p = view.origin + z * (ray_row + view.ray_du * static_cast<float>(c));
-    const auto col = rs.color(t, p, front);
-    for (int ch = 0; ch < 3; ++ch) rgb[3 * c + ch] = static_cast<std::uint8_t>(std::min(col[ch], 255.0f) + 0.5f);
-    const bool in_range = z <= max_depth;
-    depth[c] = in_range ? z : 0.0f;
-    ids[c] = in_range ? id : 0;
-  }
-}
-
-void Renderer::Impl::shadeProcedural(const raster::PerspectiveView& view, std::uint32_t inst_index, int axis,
-                                     float shade, const Vec3f& ray_row, const float* key, const std::int32_t* cls,
-                                     int c0, int c1, float max_depth, std::uint8_t* rgb, float* depth,
-                                     std::int32_t* ids) const {
-  const raster::Inst& inst = rs.insts[inst_index];
-  // Texture plane axes (as in color()): normal x -> (z, y), y -> (x, z), z -> (x, y).
-  const int as = axis == 0 ? 2 : 0, at = axis == 1 ? 2 : 1;
-  raster::SpanConstants k{view.origin[as], ray_row[as], view.ray_du[as], view.origin[at], ray_row[at], view.ray_du[at],
-                          {}, {}, inst.id, max_depth, cls, rs.shade_classes.data()};
-  for (int ch = 0; ch < 3; ++ch) {  // per-pixel shading: unshaded
-    k.base[ch] = cls ? inst.tex.base[ch] : inst.tex.base[ch] * shade;
-    k.delta[ch] = cls ? inst.tex.delta[ch] : inst.tex.delta[ch] * shade;
-  }
-  if (cls)
-    shadeTexture<true>(inst.tex, k, key, c0, c1, rgb, depth, ids);
-  else
-    shadeTexture<false>(inst.tex, k, key, c0, c1, rgb, depth, ids);
+  raster::shadeFrame(impl_->rs, impl_->config.cull_back_faces, view,
+                     {scratch.key.data(), scratch.tri.data(), scratch.cls.data()}, static_cast<float>(camera.max_depth_m),
+                     out);
 }
 
 Observation Renderer::renderTopDown(double x_min, double z_min, double x_max, double z_max, double metres_per_pixel,
@@ -428,7 +328,7 @@ Observation Renderer::renderTopDown(double x_min, double z_min, double x_max, do
         ids[c] = 0;
         continue;
       }
-      const Tri& t = im.triOf(scratch.tri[i]);
+      const Tri& t = raster::triOfValue(im.rs, scratch.tri[i]);
       const Vec3f p = view.worldPoint(c, r, scratch.key[i]);
       const auto col = im.rs.color(t, p, t.n.y() > 0.0f);
       for (int ch = 0; ch < 3; ++ch) rgb[3 * c + ch] = static_cast<std::uint8_t>(std::min(col[ch], 255.0f) + 0.5f);
