@@ -1,5 +1,5 @@
 // The renderer's images pinned bit for bit: digests of rgb, depth and instance ids over
-// many views of generated scenes, recorded with the renderer as it was before its speed
+// about 600 views of generated scenes, recorded with the renderer as it was before its speed
 // work (commit 44cde18). Speed changes must leave every byte as it was; a failure names the
 // scene, and the per-view digests it prints locate the first view that changed.
 #include <gtest/gtest.h>
@@ -124,6 +124,13 @@ TEST(RendererGolden, DenseHouseRendersAsBefore) {
   expectDigest(viewDigests(dense, RenderConfig{}, 120, 5), 0x9bd5aabe0d80816dULL, "dense house 1");
 }
 
+TEST(RendererGolden, MillionTriangleHouseRendersAsBefore) {
+  // House 1 subdivided to 1M triangles (the 1M-triangle dense benchmark scene: most
+  // triangles under a pixel).
+  const Scene dense = subdivideToTriangles(generateHouse(1), 1000000);
+  expectDigest(viewDigests(dense, RenderConfig{}, 24, 6), 0xa4a883396db32e54ULL, "1M-triangle house 1");
+}
+
 TEST(RendererGolden, InstanceCullingRendersAsBefore) {
   RenderConfig instances;
   instances.cluster_culling = false;
@@ -135,7 +142,8 @@ TEST(RendererGolden, AttributesAndTwoSidedShadingRenderAsBefore) {
   expectDigest(viewDigests(s, RenderConfig{}, 100, 13), 0x3a5f927e944265f5ULL, "attribute house");
   RenderConfig two_sided;
   two_sided.cull_back_faces = false;
-  expectDigest(viewDigests(subdivideScene(s, 0.3), two_sided, 60, 21), 0x967012378dc57211ULL, "dense attribute house, two-sided");
+  expectDigest(viewDigests(subdivideScene(s, 0.3), two_sided, 60, 21), 0x967012378dc57211ULL,
+               "dense attribute house, two-sided");
 }
 
 }  // namespace
