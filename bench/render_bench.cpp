@@ -2,6 +2,8 @@
 // one item is one 320x240 frame with RGB + depth + instance ids, from random poses on the
 // free floor of a generated house, one thread.
 //   ./build/bench/bench_render --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Two builds side by side (ratios that survive a shared machine): bench/render_compare.sh;
+// docs/renderer.md has the goals and the last measurements.
 // Scan-sized stand-ins, each with cluster culling (clusters:1) and, as the baseline,
 // whole-instance culling (clusters:0: the renderer before clusters; the same images):
 //  BM_RenderDense/150000: house 1 subdivided to 150k triangles (~5 cm edges, about an

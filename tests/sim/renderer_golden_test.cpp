@@ -1,7 +1,7 @@
 // The renderer's images pinned bit for bit: digests of rgb, depth and instance ids over
-// about 600 views of generated scenes, recorded with the renderer as it was before its speed
-// work (commit 44cde18). Speed changes must leave every byte as it was; a failure names the
-// scene, and the per-view digests it prints locate the first view that changed.
+// about a thousand views of generated scenes, recorded with the renderer as it was before
+// its speed work (commit 44cde18). Speed changes must leave every byte as it was; a failure
+// names the scene, and the per-view digests it prints locate the first view that changed.
 #include <gtest/gtest.h>
 
 #include <cstdio>
