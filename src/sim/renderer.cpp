@@ -244,6 +244,11 @@ void Renderer::Impl::rasterizeClusters(const View& view, Scratch& scratch) const
     if constexpr (View::kOcclusionCulling)  // pinhole views: clusters seen from behind
       if (config.cull_back_faces && cluster.backFacing(view.origin)) continue;
     const ByPosition ranks{rankOffset(view, rs.insts[cluster.inst])};
+    // Scan-sized scenes: the cluster's triangles are not in cache; fetch them while its
+    // vertices are transformed.
+    const auto* tri_bytes = reinterpret_cast<const char*>(rs.tris.data() + cluster.tri_begin);
+    const std::size_t tri_size = sizeof(Tri) * (cluster.tri_end - cluster.tri_begin);
+    for (std::size_t b = 0; b < tri_size; b += 64) __builtin_prefetch(tri_bytes + b);
     for (std::uint32_t v = cluster.vert_begin; v < cluster.vert_end; ++v) scratch.cam[v] = view.toView(rs.verts[v]);
     if (view.boxInFront(cluster.box)) {
       for (std::uint32_t v = cluster.vert_begin; v < cluster.vert_end; ++v) scratch.proj[v] = view.project(scratch.cam[v]);
