@@ -223,9 +223,12 @@ RenderScene::RenderScene(const Scene& s, float ambient, float diffuse) {
   }
   // Procedural triangles that shade alike share a class. Classes are numbered in (inst,
   // axis, shade) order, so those of a group (inst, axis) are one range of numbers.
-  std::map<std::tuple<std::uint32_t, std::uint8_t, float>, std::int32_t> classes;
-  for (const Tri& t : tris)
-    if (t.attr == Tri::kNoAttr) classes.emplace(std::make_tuple(t.inst, t.axis, t.shade_front), 0);
+  using ClassMap = std::map<std::tuple<std::uint32_t, std::uint8_t, float>, std::int32_t>;
+  ClassMap classes;
+  std::vector<ClassMap::iterator> class_of(tris.size(), classes.end());  // per procedural triangle
+  for (std::size_t t = 0; t < tris.size(); ++t)
+    if (tris[t].attr == Tri::kNoAttr)
+      class_of[t] = classes.emplace(std::make_tuple(tris[t].inst, tris[t].axis, tris[t].shade_front), 0).first;
   for (auto& [k, number] : classes) {
     const auto [inst_index, axis, shade] = k;
     number = static_cast<std::int32_t>(shade_classes.size());
@@ -237,8 +240,8 @@ RenderScene::RenderScene(const Scene& s, float ambient, float diffuse) {
     const bool last = c + 1 == shade_classes.size() || shade_classes[c + 1].group_begin != shade_classes[c].group_begin;
     shade_classes[c].group_end = last ? static_cast<std::int32_t>(c + 1) : shade_classes[c + 1].group_end;
   }
-  for (Tri& t : tris)
-    if (t.attr == Tri::kNoAttr) t.shade_class = classes.at(std::make_tuple(t.inst, t.axis, t.shade_front));
+  for (std::size_t t = 0; t < tris.size(); ++t)
+    if (class_of[t] != classes.end()) tris[t].shade_class = class_of[t]->second;
   tri_of_rank.resize(tris.size());
   for (std::size_t t = 0; t < tris.size(); ++t) tri_of_rank[tris[t].rank] = static_cast<std::uint32_t>(t);
   std::vector<Eigen::AlignedBox3f> boxes(clusters.size());
