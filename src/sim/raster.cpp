@@ -25,87 +25,6 @@ int clipNear(const Vec3f in[3], float near, Vec3f out[4]) {
   return n;
 }
 
-namespace {
-
-// kRanked: ties go to the lower tri value (fillConvexRanked); else the pixel keeps its own.
-template <bool kRanked>
-inline void fillConvexImpl(const Vec2f* poly, int n, const KeyPlane& plane, std::int32_t tri, std::int32_t tag,
-                           int width, int height, float* key, std::int32_t* ids, std::int32_t* tags) {
-  float area2 = 0.0f, y_lo = poly[0].y(), y_hi = poly[0].y();
-  for (int i = 0; i < n; ++i) {
-    const Vec2f& p = poly[i];
-    const Vec2f& q = poly[(i + 1) % n];
-    area2 += p.x() * q.y() - q.x() * p.y();
-    y_lo = std::min(y_lo, p.y());
-    y_hi = std::max(y_hi, p.y());
-  }
-  if (!(area2 != 0.0f)) return;
-  const float sign = area2 > 0.0f ? 1.0f : -1.0f;
-  // Edge i: E(x, y) = A x + B y + C >= 0 inside; negating (A, B, C) is exact, so an edge
-  // shared with a neighbour gives that neighbour the exact opposite function.
-  float ea[4], eb[4], ec[4], inv_a[4];
-  for (int i = 0; i < n; ++i) {
-    const Vec2f& p = poly[i];
-    const Vec2f& q = poly[(i + 1) % n];
-    ea[i] = sign * (p.y() - q.y());
-    eb[i] = sign * (q.x() - p.x());
-    ec[i] = sign * (p.x() * q.y() - p.y() * q.x());
-    inv_a[i] = ea[i] != 0.0f ? 1.0f / ea[i] : 0.0f;
-  }
-  // Edges bounding the row from the left (A > 0) or right (A < 0); horizontal edges
-  // (A = 0) empty a row whose y lies outside them.
-  float left_b[4], left_c[4], left_inv[4], right_b[4], right_c[4], right_inv[4], flat_b[4], flat_c[4];
-  int lefts = 0, rights = 0, flats = 0;
-  for (int i = 0; i < n; ++i) {
-    if (ea[i] > 0.0f) {
-      left_b[lefts] = eb[i], left_c[lefts] = ec[i], left_inv[lefts++] = inv_a[i];
-    } else if (ea[i] < 0.0f) {
-      right_b[rights] = eb[i], right_c[rights] = ec[i], right_inv[rights++] = inv_a[i];
-    } else {
-      flat_b[flats] = eb[i], flat_c[flats++] = ec[i];
-    }
-  }
-  const int r0 = std::max(0, static_cast<int>(std::ceil(std::max(y_lo, -1.0f))));
-  const int r1 = std::min(height - 1, static_cast<int>(std::floor(std::min(y_hi, static_cast<float>(height)))));
-  const float x_max = static_cast<float>(width - 1);
-  for (int r = r0; r <= r1; ++r) {
-    const float y = static_cast<float>(r);
-    float xl = 0.0f, xr = x_max;
-    bool empty = false;
-    for (int i = 0; i < flats; ++i) empty = empty || -flat_b[i] * y - flat_c[i] > 0.0f;
-    for (int i = 0; i < lefts; ++i) xl = std::max(xl, (-left_b[i] * y - left_c[i]) * left_inv[i]);  // E = 0 at x = num / A
-    for (int i = 0; i < rights; ++i) xr = std::min(xr, (-right_b[i] * y - right_c[i]) * right_inv[i]);
-    if (empty || !(xl <= xr)) continue;
-    const int c0 = static_cast<int>(std::ceil(xl)), c1 = static_cast<int>(std::floor(xr));
-    float* kr = key + static_cast<std::size_t>(r) * width;
-    std::int32_t* ir = ids + static_cast<std::size_t>(r) * width;
-    std::int32_t* tr = tags + static_cast<std::size_t>(r) * width;
-    const float k_row = plane.kv * y + plane.k0;
-    auto pixel = [&](int c) {
-      const float k = k_row + plane.ku * static_cast<float>(c);
-      bool nearer = k > kr[c];
-      if constexpr (kRanked) nearer = nearer || (k == kr[c] && tri < ir[c]);
-      kr[c] = nearer ? k : kr[c];
-      ir[c] = nearer ? tri : ir[c];
-      tr[c] = nearer ? tag : tr[c];
-    };
-    for (int c = c0; c <= c1; ++c) pixel(c);
-  }
-}
-
-}  // namespace
-
-TANGO_SIMD_CLONES void fillConvex(const Vec2f* poly, int n, const KeyPlane& plane, std::int32_t tri, std::int32_t tag,
-                                  int width, int height, float* key, std::int32_t* ids, std::int32_t* tags) {
-  fillConvexImpl<false>(poly, n, plane, tri, tag, width, height, key, ids, tags);
-}
-
-TANGO_SIMD_CLONES void fillConvexRanked(const Vec2f* poly, int n, const KeyPlane& plane, std::int32_t rank,
-                                        std::int32_t tag, int width, int height, float* key, std::int32_t* ranks,
-                                        std::int32_t* tags) {
-  fillConvexImpl<true>(poly, n, plane, rank, tag, width, height, key, ranks, tags);
-}
-
 PerspectiveView::PerspectiveView(const Eigen::Isometry3d& world_from_camera, const Intrinsics& k, float near_m)
     : width(k.width),
       height(k.height),
@@ -122,17 +41,6 @@ PerspectiveView::PerspectiveView(const Eigen::Isometry3d& world_from_camera, con
   ray_du = (r_wc.col(0) / k.fx).cast<float>();
   ray_dv = (r_wc.col(1) / k.fy).cast<float>();
   ray0 = (r_wc.col(2) - r_wc.col(0) * (k.cx / k.fx) - r_wc.col(1) * (k.cy / k.fy)).cast<float>();
-}
-
-bool PerspectiveView::keyPlane(const Vec3f& n, float d, KeyPlane& out) const {
-  // Camera-frame plane n_c · x = d_c; along the ray z (x', y', 1): 1/z = n_c·(x', y', 1) / d_c.
-  const Vec3f nc = camera_from_world * n;
-  const float dc = d - n.dot(origin);
-  if (!(std::abs(dc) > 1e-7f)) return false;
-  out.ku = nc.x() / (fx * dc);
-  out.kv = nc.y() / (fy * dc);
-  out.k0 = (nc.z() - nc.x() * cx / fx - nc.y() * cy / fy) / dc;
-  return true;
 }
 
 int PerspectiveView::clipAndProject(const Vec3f tri[3], Vec2f out[4]) const {
@@ -181,12 +89,18 @@ bool PerspectiveView::screenBounds(const Eigen::AlignedBox3f& box, int& c0, int&
   return c0 <= c1 && r0 <= r1;
 }
 
-TANGO_SIMD_CLONES void TileKeys::build(const float* key, int width, int height) {
+void TileKeys::build(const float* key, int width, int height) {
   tiles_x = (width + kTile - 1) / kTile;
   tiles_y = (height + kTile - 1) / kTile;
   min_key.assign(static_cast<std::size_t>(tiles_x) * tiles_y, std::numeric_limits<float>::max());
-  std::vector<float> column_min(static_cast<std::size_t>(width));
-  for (int ty = 0; ty < tiles_y; ++ty) {
+  update(key, width, height, 0, height - 1);
+}
+
+TANGO_SIMD_CLONES void TileKeys::update(const float* key, int width, int height, int row_lo, int row_hi) {
+  row_lo = std::max(0, row_lo), row_hi = std::min(row_hi, height - 1);
+  if (row_lo > row_hi) return;
+  column_min.resize(static_cast<std::size_t>(width));
+  for (int ty = row_lo / kTile; ty <= row_hi / kTile; ++ty) {
     // Min over the tile's rows per column (vectorized), then over each tile's columns.
     const int r0 = ty * kTile, r1 = std::min(height, r0 + kTile);
     std::copy(key + static_cast<std::size_t>(r0) * width, key + static_cast<std::size_t>(r0 + 1) * width,
@@ -203,13 +117,6 @@ TANGO_SIMD_CLONES void TileKeys::build(const float* key, int width, int height) 
       tiles[tx] = m;
     }
   }
-}
-
-bool TileKeys::hides(int c0, int r0, int c1, int r1, float max_key) const {
-  for (int ty = r0 / kTile; ty <= r1 / kTile; ++ty)
-    for (int tx = c0 / kTile; tx <= c1 / kTile; ++tx)
-      if (!(min_key[static_cast<std::size_t>(ty) * tiles_x + tx] > max_key)) return false;
-  return true;
 }
 
 TopDownView::TopDownView(float x_min_, float z_min_, float metres_per_pixel, float max_height_, int width_, int height_)

@@ -8,6 +8,8 @@
 // (u, v) that grows towards the viewer (1/z for the pinhole camera, height for the
 // top-down view), so depth testing and depth recovery need no vertex interpolation.
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -31,18 +33,7 @@ struct KeyPlane {
 // shared by two triangles is cut at bit-identical points.
 int clipNear(const Vec3f in[3], float near, Vec3f out[4]);
 
-// Fills the pixels whose centres lie in the convex polygon `poly` (n >= 3, either
-// winding) where the plane's key beats `key`, writing key and `tri`. Edges shared by
-// two polygons leave no gaps (exactly antisymmetric edge functions). On equal keys the
-// pixel keeps what it holds, so the first polygon drawn wins. `tag` goes to `tags` with
-// `tri` (the renderer's shading class, so shading needs no per-pixel triangle lookup).
-void fillConvex(const Vec2f* poly, int n, const KeyPlane& plane, std::int32_t tri, std::int32_t tag, int width,
-                int height, float* key, std::int32_t* ids, std::int32_t* tags);
-// As fillConvex, but on equal keys the lower `rank` (>= 0) wins, whatever the drawing
-// order: a pixel holding rank r (-1 = nothing) takes a polygon of equal key and rank < r.
-// Drawing ranked polygons in any order gives what fillConvex gives drawing them in rank order.
-void fillConvexRanked(const Vec2f* poly, int n, const KeyPlane& plane, std::int32_t rank, std::int32_t tag, int width,
-                      int height, float* key, std::int32_t* ranks, std::int32_t* tags);
+// The polygon fill: raster_fill.hpp.
 
 // Occlusion culling with a coarse buffer: per kTile x kTile pixel tile, the smallest
 // (farthest) key written so far. An object whose nearest possible key is below that
@@ -51,9 +42,29 @@ constexpr int kTile = 8;
 struct TileKeys {
   int tiles_x = 0, tiles_y = 0;
   std::vector<float> min_key;
+  std::vector<float> column_min;  // update()'s scratch
   void build(const float* key, int width, int height);
+  // Updates the tiles of pixel rows [row_lo, row_hi] (none if row_lo > row_hi) of a buffer
+  // built for this image size: enough when no other row changed since.
+  void update(const float* key, int width, int height, int row_lo, int row_hi);
   // Hidden: every tile meeting pixels [c0, c1] x [r0, r1] already holds keys > max_key.
-  bool hides(int c0, int r0, int c1, int r1, float max_key) const;
+  bool hides(int c0, int r0, int c1, int r1, float max_key) const {
+    for (int ty = r0 / kTile; ty <= r1 / kTile; ++ty)
+      for (int tx = c0 / kTile; tx <= c1 / kTile; ++tx)
+        if (!(min_key[static_cast<std::size_t>(ty) * tiles_x + tx] > max_key)) return false;
+    return true;
+  }
+  // Hidden: a polygon of this plane that can only take pixels of [c0, c1] x [r0, r1] (within
+  // the image) has a key below what they hold at each. The plane's largest key over the
+  // rectangle is bounded with room for the rounding of the fill's per-pixel key (a few ulps
+  // of the terms' magnitudes), so a hidden polygon would not have taken a pixel, ties included.
+  bool hidesPlane(int c0, int r0, int c1, int r1, const KeyPlane& p) const {
+    const float u0 = static_cast<float>(c0), u1 = static_cast<float>(c1), v0 = static_cast<float>(r0),
+                v1 = static_cast<float>(r1);
+    const float k_max = p.k0 + std::max(p.kv * v0, p.kv * v1) + std::max(p.ku * u0, p.ku * u1);
+    const float rounding = 1e-6f * (std::abs(p.k0) + std::abs(p.kv) * v1 + std::abs(p.ku) * u1);
+    return hides(c0, r0, c1, r1, k_max + rounding);
+  }
 };
 
 // Pinhole camera (core/camera.hpp) at world_from_camera.
@@ -72,7 +83,17 @@ struct PerspectiveView {
   Vec3f toView(const Vec3f& p) const { return camera_from_world * p + translation; }
   // > 0 when the camera is on the front side of the plane n·p = d (0: in the plane).
   float frontSide(const Vec3f& n, float d) const { return n.dot(origin) - d; }
-  bool keyPlane(const Vec3f& n, float d, KeyPlane& out) const;
+  // Inline: it runs once per triangle drawn, in the CPU clones of the triangle loop.
+  bool keyPlane(const Vec3f& n, float d, KeyPlane& out) const {
+    // Camera-frame plane n_c · x = d_c; along the ray z (x', y', 1): 1/z = n_c·(x', y', 1) / d_c.
+    const Vec3f nc = camera_from_world * n;
+    const float dc = d - n.dot(origin);
+    if (!(std::abs(dc) > 1e-7f)) return false;
+    out.ku = nc.x() / (fx * dc);
+    out.kv = nc.y() / (fy * dc);
+    out.k0 = (nc.z() - nc.x() * cx / fx - nc.y() * cy / fy) / dc;
+    return true;
+  }
   // Pixel coordinates of a view point in front of the near plane (clipAndProject's formula).
   Vec2f project(const Vec3f& p) const {
     const float iz = 1.0f / p.z();

@@ -1,12 +1,12 @@
 // Deferred z-buffer rasterizer. Pass 1 rasterizes every visible triangle into a "key"
 // buffer (a value affine in screen space that grows towards the viewer: 1/z for the
 // pinhole camera, height for the top-down view) and a triangle-rank buffer, by
-// scanline spans from edge functions. Depth comes from the triangle's plane, not from
-// interpolated vertex values, so it is exact for planes however they are clipped.
-// Pass 2 shades each pixel once from the world point it sees, span by span (runs of
-// one triangle along a row; span_shading.hpp). Clusters of triangles (render_scene.hpp)
-// are culled against the frustum and, for pinhole views, against a coarse tile buffer
-// of what was drawn, visiting the nearest first. The older instance culling (whole
+// scanline spans from edge functions (raster_fill.hpp). Depth comes from the triangle's
+// plane, not from interpolated vertex values, so it is exact for planes however they are
+// clipped. Pass 2 shades each pixel once from the world point it sees, span by span
+// (frame_shading.hpp). Clusters of triangles (render_scene.hpp) are culled against the
+// frustum and, for pinhole views, against a coarse tile buffer of what was drawn,
+// visiting the nearest first; so are the triangles of the clusters drawn. The older instance culling (whole
 // instances; the room around the camera drawn first as the occluder) stays selectable:
 // both give the same images, because equal keys go to the lower rank either way.
 #include "sim/renderer.hpp"
@@ -17,8 +17,9 @@
 
 #include "core/error.hpp"
 #include "sim/raster.hpp"
+#include "sim/raster_fill.hpp"
 #include "sim/render_scene.hpp"
-#include "sim/span_shading.hpp"
+#include "sim/frame_shading.hpp"
 #include "sim/texture.hpp"
 
 namespace tango::sim {
@@ -26,10 +27,13 @@ namespace {
 
 constexpr float kNearM = 0.01f;         // perspective near plane
 constexpr int kMaxTopDownSide = 8192;  // pixels
-// Cluster culling builds the tile buffer after this many triangles were drawn, then each
-// time as many more were drawn as before (1k, 2k, 4k, ...): early enough that what was
-// drawn nearest first hides what lies behind it, rarely enough to cost little.
+// Cluster culling rebuilds the tile buffer each time this many more triangles were drawn:
+// early enough that what was drawn nearest first hides what lies behind it (clusters, and
+// the triangles of the clusters drawn, are tested against it), rarely enough to cost little.
 constexpr std::uint32_t kTileRebuildTriangles = 1024;
+// ... or each time the fill tested as many pixels as this fraction of the image (houses:
+// large triangles, few of them, and much of the screen filled after the first few).
+constexpr std::size_t kTileRebuildImageFraction = 2;
 // Slack on an occlusion test's nearest key: a triangle's key at a pixel is rounded from its
 // plane, so it may exceed the exact 1/z of its box's nearest corner by a few ulps.
 constexpr float kKeySlack = 1.0f + 1e-4f;
@@ -94,32 +98,26 @@ struct Renderer::Impl {
   void rasterizeClusters(const View& view, Scratch& scratch) const;
   // Rasterizes triangles [begin, end) of rs.tris whose view-space vertices are in scratch.cam
   // (kProjected: in front of the near plane, pixel coordinates in scratch.proj; triangles
-  // whose pixel box holds no pixel centre are skipped before any set-up).
+  // whose pixel box holds no pixel centre are skipped before any set-up, and those that
+  // `tiles` (if not null) proves hidden before they are filled). Returns what it tested.
   template <bool kRanked, bool kProjected = false, class View, class RankOf>
-  void drawTriangles(const View& view, Scratch& scratch, std::uint32_t begin, std::uint32_t end,
-                     const RankOf& rank_of) const;
-  // The triangle a pixel's scratch.tri value names.
-  const Tri& triOf(std::int32_t value) const {
-    const auto n = static_cast<std::int32_t>(rs.tris.size());
-    return rs.byRank(static_cast<std::uint32_t>(value >= n ? value - n : value));
-  }
+  raster::FillCount drawTriangles(const View& view, Scratch& scratch, std::uint32_t begin, std::uint32_t end,
+                     const RankOf& rank_of, const raster::TileKeys* tiles = nullptr) const;
   // Pinhole views draw the instances around the viewer first: on equal depth their
   // triangles win, as if they were drawn first (ranks of the others are offset).
   template <class View>
   std::int32_t rankOffset(const View& view, const raster::Inst& inst) const {
     return View::kOcclusionCulling && !view.surrounds(inst.box) ? static_cast<std::int32_t>(rs.tris.size()) : 0;
   }
-  // Shades pixels [c0, c1) of one row that all see triangle t (pinhole view), or triangles
-  // that shade alike.
-  void shadeSpan(const raster::PerspectiveView& view, const Tri& t, const Vec3f& ray_row, const float* key, int c0,
-                 int c1, float max_depth, std::uint8_t* rgb, float* depth, std::int32_t* ids) const;
 };
 
 template <bool kRanked, bool kProjected, class View, class RankOf>
-void Renderer::Impl::drawTriangles(const View& view, Scratch& scratch, std::uint32_t begin, std::uint32_t end,
-                                   const RankOf& rank_of) const {
+TANGO_SIMD_CLONES raster::FillCount Renderer::Impl::drawTriangles(const View& view, Scratch& scratch, std::uint32_t begin,
+                                                     std::uint32_t end, const RankOf& rank_of,
+                                                     const raster::TileKeys* tiles) const {
   const bool cull = config.cull_back_faces;
   const float w = static_cast<float>(view.width), h = static_cast<float>(view.height);
+  raster::FillCount tested;
   for (std::uint32_t k = begin; k < end; ++k) {
     const std::uint32_t ti = rank_of.triangle(k);
     const Tri& t = rs.tris[ti];
@@ -127,6 +125,7 @@ void Renderer::Impl::drawTriangles(const View& view, Scratch& scratch, std::uint
     if (side == 0.0f || (cull && side < 0.0f)) continue;
     Vec2f poly[4];
     int m = 3;
+    int c_lo = 0, c_hi = 0, r_lo = 0, r_hi = 0;  // kProjected: the rows it fills, its columns and one more each side
     if constexpr (kProjected) {
       poly[0] = scratch.proj[t.v[0]], poly[1] = scratch.proj[t.v[1]], poly[2] = scratch.proj[t.v[2]];
       // fillConvex fills the rows ceil(y_lo)..floor(y_hi) exactly; its column bounds come
@@ -138,30 +137,32 @@ void Renderer::Impl::drawTriangles(const View& view, Scratch& scratch, std::uint
       if (std::ceil(y_lo) > std::floor(y_hi) || std::ceil(x_lo) > std::floor(x_hi) || x_hi < 0.0f || y_hi < 0.0f ||
           x_lo > w - 1.0f || y_lo > h - 1.0f)
         continue;
+      // Rounded edge crossings stray far less than a pixel beyond the vertices' columns.
+      c_lo = std::max(0, static_cast<int>(std::ceil(x_lo)) - 1), c_hi = std::min(view.width - 1, static_cast<int>(std::floor(x_hi)) + 1);
+      r_lo = std::max(0, static_cast<int>(std::ceil(y_lo))), r_hi = std::min(view.height - 1, static_cast<int>(std::floor(y_hi)));
     }
     raster::KeyPlane plane;
     if (!view.keyPlane(t.n, t.d, plane)) continue;
+    if constexpr (kProjected)
+      if (tiles && tiles->hidesPlane(c_lo, r_lo, c_hi, r_hi, plane)) continue;
     if constexpr (!kProjected) {
       const Vec3f tri_view[3] = {scratch.cam[t.v[0]], scratch.cam[t.v[1]], scratch.cam[t.v[2]]};
       m = view.clipAndProject(tri_view, poly);
       if (m < 3) continue;
     }
     const std::int32_t cls = cull ? t.shade_class : -1;  // two-sided shading: per triangle
-    if constexpr (kRanked)
-      raster::fillConvexRanked(poly, m, plane, rank_of.rank(k, t), cls, view.width, view.height, scratch.key.data(),
-                               scratch.tri.data(), scratch.cls.data());
-    else
-      raster::fillConvex(poly, m, plane, rank_of.rank(k, t), cls, view.width, view.height, scratch.key.data(),
-                         scratch.tri.data(), scratch.cls.data());
+    tested.add(raster::fillConvex<kRanked>(poly, m, plane, rank_of.rank(k, t), cls, view.width, view.height,
+                                           scratch.key.data(), scratch.tri.data(), scratch.cls.data()));
   }
+  return tested;
 }
 
 template <class View>
 void Renderer::Impl::rasterize(const View& view, Scratch& scratch) const {
   const std::size_t n = static_cast<std::size_t>(view.width) * view.height;
-  scratch.key.assign(n, View::kEmptyKey);
-  scratch.tri.assign(n, -1);
-  scratch.cls.assign(n, -1);
+  scratch.key.assign(n + raster::kFillPadding, View::kEmptyKey);
+  scratch.tri.assign(n + raster::kFillPadding, -1);
+  scratch.cls.assign(n + raster::kFillPadding, -1);
   if (scratch.cam.size() < rs.verts.size()) scratch.cam.resize(rs.verts.size());
   if (config.cluster_culling && scratch.proj.size() < rs.verts.size()) scratch.proj.resize(rs.verts.size());
   if (config.cluster_culling)
@@ -208,6 +209,9 @@ void Renderer::Impl::rasterizeClusters(const View& view, Scratch& scratch) const
   if (rs.bvh.empty()) return;
   bool tiles_built = false;
   std::uint32_t drawn = 0, next_build = kTileRebuildTriangles;
+  const std::size_t rebuild_pixels = static_cast<std::size_t>(view.width) * view.height / kTileRebuildImageFraction;
+  std::size_t tested = 0, next_build_tested = rebuild_pixels;
+  raster::FillCount since_build;  // rows changed since the last build: the tiles to update
   // Hidden: the box (grown by a pixel) lies behind every tile it covers.
   auto hidden = [&](const Eigen::AlignedBox3f& box) {
     if (!View::kOcclusionCulling || !tiles_built) return false;
@@ -242,18 +246,31 @@ void Renderer::Impl::rasterizeClusters(const View& view, Scratch& scratch) const
     if constexpr (View::kOcclusionCulling)  // pinhole views: clusters seen from behind
       if (config.cull_back_faces && cluster.backFacing(view.origin)) continue;
     const ByPosition ranks{rankOffset(view, rs.insts[cluster.inst])};
+    // Scan-sized scenes: the cluster's triangles are not in cache; fetch them while its
+    // vertices are transformed.
+    const auto* tri_bytes = reinterpret_cast<const char*>(rs.tris.data() + cluster.tri_begin);
+    const std::size_t tri_size = sizeof(Tri) * (cluster.tri_end - cluster.tri_begin);
+    for (std::size_t b = 0; b < tri_size; b += 64) __builtin_prefetch(tri_bytes + b);
     for (std::uint32_t v = cluster.vert_begin; v < cluster.vert_end; ++v) scratch.cam[v] = view.toView(rs.verts[v]);
     if (view.boxInFront(cluster.box)) {
       for (std::uint32_t v = cluster.vert_begin; v < cluster.vert_end; ++v) scratch.proj[v] = view.project(scratch.cam[v]);
-      drawTriangles<true, true>(view, scratch, cluster.tri_begin, cluster.tri_end, ranks);
+      since_build.add(drawTriangles<true, true>(view, scratch, cluster.tri_begin, cluster.tri_end, ranks,
+                                                View::kOcclusionCulling && tiles_built ? &scratch.tiles : nullptr));
     } else {
-      drawTriangles<true>(view, scratch, cluster.tri_begin, cluster.tri_end, ranks);
+      since_build.add(drawTriangles<true>(view, scratch, cluster.tri_begin, cluster.tri_end, ranks));
     }
     drawn += cluster.tri_end - cluster.tri_begin;
-    if (View::kOcclusionCulling && drawn >= next_build) {
-      scratch.tiles.build(scratch.key.data(), view.width, view.height);
+    if (View::kOcclusionCulling &&
+        (drawn >= next_build || tested + static_cast<std::size_t>(since_build.pixels) >= next_build_tested)) {
+      if (tiles_built)
+        scratch.tiles.update(scratch.key.data(), view.width, view.height, since_build.row_lo, since_build.row_hi);
+      else
+        scratch.tiles.build(scratch.key.data(), view.width, view.height);
       tiles_built = true;
-      next_build = 2 * drawn;
+      tested += static_cast<std::size_t>(since_build.pixels);
+      since_build = {};
+      next_build = drawn + kTileRebuildTriangles;
+      next_build_tested = tested + rebuild_pixels;
     }
   }
 }
@@ -278,70 +295,9 @@ void Renderer::render(const Pose& pose, const CameraConfig& camera, Observation&
   allocate(out.rgb, k.height, k.width, CV_8UC3);
   allocate(out.depth, k.height, k.width, CV_32FC1);
   allocate(out.instances, k.height, k.width, CV_32SC1);
-  const float max_depth = static_cast<float>(camera.max_depth_m);
-  const Impl& im = *impl_;
-  for (int r = 0; r < k.height; ++r) {
-    auto* rgb = out.rgb.ptr<std::uint8_t>(r);
-    auto* depth = out.depth.ptr<float>(r);
-    auto* ids = out.instances.ptr<std::int32_t>(r);
-    const float* key = scratch.key.data() + static_cast<std::size_t>(r) * k.width;
-    const std::int32_t* tri = scratch.tri.data() + static_cast<std::size_t>(r) * k.width;
-    const std::int32_t* cls = scratch.cls.data() + static_cast<std::size_t>(r) * k.width;
-    const Vec3f ray_row = view.ray0 + view.ray_dv * static_cast<float>(r);
-    for (int c = 0; c < k.width;) {
-      const std::int32_t t = tri[c];
-      int e = c + 1;
-      while (e < k.width && tri[e] == t) ++e;
-      if (t < 0) {
-        std::fill(rgb + 3 * c, rgb + 3 * e, std::uint8_t{0});
-        std::fill(depth + c, depth + e, 0.0f);
-        std::fill(ids + c, ids + e, 0);
-      } else {
-        // Neighbouring triangles of the same shade class (dense meshes: runs of a pixel or
-        // two each) join the span: a procedural span's pixels depend only on the class.
-        if (cls[c] >= 0)
-          while (e < k.width && cls[e] == cls[c]) ++e;
-        im.shadeSpan(view, im.triOf(t), ray_row, key, c, e, max_depth, rgb, depth, ids);
-      }
-      c = e;
-    }
-  }
-}
-
-void Renderer::Impl::shadeSpan(const raster::PerspectiveView& view, const Tri& t, const Vec3f& ray_row,
-                               const float* key, int c0, int c1, float max_depth, std::uint8_t* rgb, float* depth,
-                               std::int32_t* ids) const {
-  const bool front = config.cull_back_faces || view.frontSide(t.n, t.d) > 0.0f;
-  const raster::Inst& inst = rs.insts[t.inst];
-  if (t.attr != Tri::kNoAttr) {  // vertex colours / images: per pixel
-    for (int c = c0; c < c1; ++c) {
-      const float z = 1.0f / key[c];
-      const Vec3f p = view.origin + z * (ray_row + view.ray_du * static_cast<float>(c));
-      const auto col = rs.color(t, p, front);
-      for (int ch = 0; ch < 3; ++ch) rgb[3 * c + ch] = static_cast<std::uint8_t>(std::min(col[ch], 255.0f) + 0.5f);
-      const bool in_range = z <= max_depth;
-      depth[c] = in_range ? z : 0.0f;
-      ids[c] = in_range ? inst.id : 0;
-    }
-    return;
-  }
-  // Texture plane axes (as in color()): normal x -> (z, y), y -> (x, z), z -> (x, y).
-  const int as = t.axis == 0 ? 2 : 0, at = t.axis == 1 ? 2 : 1;
-  const float shade = front ? t.shade_front : t.shade_back;
-  raster::SpanConstants k{view.origin[as], ray_row[as], view.ray_du[as], view.origin[at], ray_row[at], view.ray_du[at],
-                  {}, {}, inst.id, max_depth};
-  for (int ch = 0; ch < 3; ++ch) {
-    k.base[ch] = inst.tex.base[ch] * shade;
-    k.delta[ch] = inst.tex.delta[ch] * shade;
-  }
-  using Kind = SurfaceTexture::Kind;
-  switch (inst.tex.kind) {
-    case Kind::kStripes: raster::shadeProceduralSpan<Kind::kStripes>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
-    case Kind::kChecker: raster::shadeProceduralSpan<Kind::kChecker>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
-    case Kind::kWood: raster::shadeProceduralSpan<Kind::kWood>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
-    case Kind::kSpots: raster::shadeProceduralSpan<Kind::kSpots>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
-    default: raster::shadeProceduralSpan<Kind::kNoise>(inst.tex, k, key, c0, c1, rgb, depth, ids); break;
-  }
+  raster::shadeFrame(impl_->rs, impl_->config.cull_back_faces, view,
+                     {scratch.key.data(), scratch.tri.data(), scratch.cls.data()}, static_cast<float>(camera.max_depth_m),
+                     out);
 }
 
 Observation Renderer::renderTopDown(double x_min, double z_min, double x_max, double z_max, double metres_per_pixel,
@@ -379,7 +335,7 @@ Observation Renderer::renderTopDown(double x_min, double z_min, double x_max, do
         ids[c] = 0;
         continue;
       }
-      const Tri& t = im.triOf(scratch.tri[i]);
+      const Tri& t = raster::triOfValue(im.rs, scratch.tri[i]);
       const Vec3f p = view.worldPoint(c, r, scratch.key[i]);
       const auto col = im.rs.color(t, p, t.n.y() > 0.0f);
       for (int ch = 0; ch < 3; ++ch) rgb[3 * c + ch] = static_cast<std::uint8_t>(std::min(col[ch], 255.0f) + 0.5f);
