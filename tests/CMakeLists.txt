@@ -24,13 +24,13 @@ if(TANGO_WITH_SIM)
   # A real single-node Slurm cluster runs a sharded evaluation (tests/cluster/slurm_test.sh,
   # docs/cluster.md). It needs root to start the daemons and skips (exit 77) otherwise.
   add_test(NAME cluster.slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:tango>)
-  set_tests_properties(cluster.slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 420 LABELS cli)
+  set_tests_properties(cluster.slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 420 LABELS cluster)
 else()
   # The robot build's commands only (the others need the simulator to make their fixtures).
   tango_add_test_suite(apps DEPS tango::nav nlohmann_json::nlohmann_json
-                       EXCLUDE cli_errors_test.cpp dataset_command_test.cpp dataset_import_command_test.cpp
-                               dataset_scenes_command_test.cpp demo_command_test.cpp navigate_replay_test.cpp
-                               render_command_test.cpp)
+                       EXCLUDE cli_errors_test.cpp cli_test.cpp config_command_test.cpp dataset_command_test.cpp
+                               dataset_import_command_test.cpp dataset_scenes_command_test.cpp demo_command_test.cpp
+                               eval_command_test.cpp navigate_replay_test.cpp render_command_test.cpp)
 endif()
 
 # The installed tree used by a separate project (tests/install/run.sh, about 15 s).

@@ -1,7 +1,7 @@
 # The `tango` command: one file per command group, each registering itself. The groups
 # that need the simulator (and the eval stage above it) are left out of the robot build.
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-set(sim_sources config_command.cpp dataset_command.cpp dataset_import_command.cpp demo_command.cpp eval_command.cpp
+set(sim_sources config_command.cpp dataset_command.cpp dataset_import_command.cpp demo_command.cpp eval_command.cpp eval_merge_command.cpp
                 perception_command.cpp render_command.cpp scene_command.cpp scene_dataset_options.cpp
                 teach_source_sim.cpp)
 list(TRANSFORM sim_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
