@@ -38,6 +38,25 @@ TEST(RenderCommand, TakesPoseAndCameraOptions) {
   EXPECT_EQ(panel.rows, 120);
 }
 
+// The camera and renderer settings through --set and --config; the camera flags win.
+TEST(RenderCommand, TakesConfigAndSet) {
+  const auto dir = test::tempDir("out");
+  const auto png = dir / "view.png";
+  test::writeBytes(dir / "render.yaml", "camera:\n  width: 200\n  height: 100\n");
+  CommandRun r = runTango("render --house 3 --config " + (dir / "render.yaml").string() +
+                          " --set camera.width=120 --out " + png.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(readImage(png).cols, 3 * 120);
+  EXPECT_EQ(readImage(png).rows, 100);
+  r = runTango("render --house 3 --set camera.width=120 --width 64 --height 48 --out " + png.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(readImage(png).cols, 3 * 64);
+  test::expectCommandError(runTango("render --house 3 --set render.ambient=-1 --out " + png.string()),
+                           "render.ambient");
+  test::expectCommandError(runTango("render --house 3 --set camera.wdth=1 --out " + png.string()),
+                           "did you mean 'width'?");
+}
+
 TEST(RenderCommand, WritesATopDownView) {
   const auto dir = test::tempDir("out");
   const auto png = dir / "top.png";
