@@ -82,7 +82,8 @@ const CommandRegistrar kRegistrar("dataset", [](CLI::App& app) {
   auto* make = group->add_subcommand("make", "generate episodes and teach images in houses or in mesh/HM3D scenes");
   make->add_option("--out", make_opts->out, "output folder (new, empty, or an earlier dataset)")->required();
   make->add_option("--houses", make_opts->houses, withDefault("houses", sim::DatasetConfig{}.houses));
-  make->add_option("--episodes-per-house", make_opts->episodes_per_house, withDefault("episodes per house", sim::DatasetConfig{}.episodes_per_house));
+  make->add_option("--episodes-per-house", make_opts->episodes_per_house,
+                   withDefault("episodes per house", sim::DatasetConfig{}.episodes_per_house));
   make->add_option("--seed", make_opts->seed, withDefault("dataset seed", sim::DatasetConfig{}.seed));
   make_opts->scenes.add(make);
   make->add_option("--config", make_opts->config_file, "YAML file with dataset settings");

@@ -73,7 +73,9 @@ void runDemo(const DemoOptions& o) {
 const CommandRegistrar kRegistrar("demo", [](CLI::App& app) {
   auto o = std::make_shared<DemoOptions>();
   auto* demo = app.add_subcommand("demo", "generate a small benchmark and run RoboHop vs TANGO on it");
-  demo->add_option("--out", o->out, withDefault("output folder; a rerun replaces the earlier demo's dataset/ and eval/", DemoOptions{}.out));
+  demo->add_option("--out", o->out,
+                   withDefault("output folder; a rerun replaces the earlier demo's dataset/ and eval/",
+                                DemoOptions{}.out));
   demo->add_option("--houses", o->houses, withDefault("houses", DemoOptions{}.houses))->check(CLI::Range(1, 100));
   demo->add_option("--episodes-per-house", o->episodes_per_house,
                    withDefault("episodes per house", DemoOptions{}.episodes_per_house))

@@ -104,7 +104,8 @@ const CommandRegistrar kRegistrar("eval", [](CLI::App& app) {
   eval->add_option("--generate", o->generate, "generate N houses (or use the first N --scenes) into OUT/dataset instead")
       ->check(CLI::Range(1, 10000));
   o->scenes.add(eval);
-  eval->add_option("--episodes-per-house", o->episodes_per_house, withDefault("with --generate", sim::DatasetConfig{}.episodes_per_house));
+  eval->add_option("--episodes-per-house", o->episodes_per_house,
+                   withDefault("with --generate", sim::DatasetConfig{}.episodes_per_house));
   eval->add_option("--seed", o->seed, withDefault("with --generate: dataset seed", sim::DatasetConfig{}.seed));
   eval->add_option("--controllers", o->controllers, enumNames(nav::ControllerKind{}).list(","))->delimiter(',');
   eval->add_option("--goal-source", o->goal_sources, enumNames(nav::GoalSourceKind{}).list(",", true))
@@ -112,10 +113,13 @@ const CommandRegistrar kRegistrar("eval", [](CLI::App& app) {
   eval->add_option("--difficulty", o->difficulties, "easy,hard,full")->delimiter(',');
   eval->add_option("--goals", o->goals, "teach,alt")->delimiter(',');
   eval->add_option("--max-steps", o->max_steps, withDefault("step budget", eval::EvalConfig{}.max_steps));
-  eval->add_option("--success-distance", o->success_distance, withDefault("success radius, metres", eval::EvalConfig{}.success_distance_m));
-  eval->add_option("--perception", o->perception, withDefault("no-gt perception: gt | classical | dnn", eval::EvalConfig{}.perception_preset));
-  eval->add_option("--start-image", o->start_image, withDefault("no-gt start teach image: known | unknown", eval::EvalConfig{}.start_image))
-      ->check(CLI::IsMember({"known", "unknown"}));
+  eval->add_option("--success-distance", o->success_distance,
+                   withDefault("success radius, metres", eval::EvalConfig{}.success_distance_m));
+  eval->add_option("--perception", o->perception,
+                   withDefault("no-gt perception: gt | classical | dnn", eval::EvalConfig{}.perception_preset));
+  eval->add_option("--start-image", o->start_image,
+                   withDefault("no-gt start teach image: " + enumNames(eval::StartImage{}).list(" | "),
+                               enumName(eval::EvalConfig{}.start_image)));
   eval->add_option("--threads", o->threads, "worker threads (0 = all cores)");
   eval->add_option("--episodes", o->episode_list, "run only these episodes: ID,ID,... or @FILE (one id a line)");
   eval->add_option("--shard", o->shard, "run shard I of N (0 <= I < N; whole scenes; its own --out folder)");

@@ -90,7 +90,8 @@ CommandRegistrar reg("map", [](CLI::App& app) {
   b->add_option("--camera", build->camera, "with --images: intrinsics fx,fy,cx,cy in pixels")
       ->delimiter(',')
       ->expected(4);
-  b->add_option("--hfov", build->hfov_deg, withDefault("with --images: horizontal field of view, degrees", CameraConfig{}.hfov_deg));
+  b->add_option("--hfov", build->hfov_deg,
+                withDefault("with --images: horizontal field of view, degrees", CameraConfig{}.hfov_deg));
   b->add_option("--out", build->out, "map folder to write")->required();
   b->add_option("--perception", build->perception,
                 "perception preset: gt | classical | dnn (default gt for --episode, classical for --images)")

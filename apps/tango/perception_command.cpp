@@ -17,7 +17,8 @@ namespace tango::app {
 namespace {
 
 struct CheckArgs {
-  std::string dataset, config_file, perception = "classical", start_image = "known";
+  std::string dataset, config_file, perception = "classical";
+  std::string start_image = enumName(eval::EvalConfig{}.start_image);
   std::vector<std::string> overrides;
   eval::PerceptionCheckOptions options;
   bool json = false, quiet = false;
@@ -49,18 +50,23 @@ const CommandRegistrar kRegistrar("perception", [](CLI::App& app) {
       "check", "segment association precision/recall, traversability IoU, localisation accuracy, latencies");
   c->add_option("--dataset", a->dataset, "dataset folder (tango dataset make)")->required();
   c->add_option("--episodes", a->options.episodes, "first N episodes (default all)")->check(CLI::NonNegativeNumber);
-  c->add_option("--perception", a->perception, withDefault("perception preset: gt | classical | dnn", CheckArgs{}.perception))
+  c->add_option("--perception", a->perception,
+                withDefault("perception preset: gt | classical | dnn", CheckArgs{}.perception))
       ->check(CLI::IsMember({"gt", "classical", "dnn"}));
-  c->add_option("--robot-stride", a->options.robot_stride, withDefault("robot views at every n-th teach pose", eval::PerceptionCheckOptions{}.robot_stride))
+  c->add_option("--robot-stride", a->options.robot_stride,
+                withDefault("robot views at every n-th teach pose", eval::PerceptionCheckOptions{}.robot_stride))
       ->check(CLI::PositiveNumber);
   c->add_option("--views-per-pose", a->options.views_per_pose,
-                withDefault("robot views per teach pose, interpolated along the run", eval::PerceptionCheckOptions{}.views_per_pose))
+                withDefault("robot views per teach pose, interpolated along the run",
+                             eval::PerceptionCheckOptions{}.views_per_pose))
       ->check(CLI::PositiveNumber);
   c->add_option("--tolerance", a->options.localization_tolerance,
-                withDefault("localisation counts as correct within this many teach images", eval::PerceptionCheckOptions{}.localization_tolerance))
+                withDefault("localisation counts as correct within this many teach images",
+                             eval::PerceptionCheckOptions{}.localization_tolerance))
       ->check(CLI::NonNegativeNumber);
-  c->add_option("--start-image", a->start_image, "localiser start: known (image 0, default) | unknown")
-      ->check(CLI::IsMember({"known", "unknown"}));
+  c->add_option("--start-image", a->start_image,
+                withDefault("localiser start: " + enumNames(eval::StartImage{}).list(" | ") + " (known: image 0)",
+                            enumName(eval::EvalConfig{}.start_image)));
   c->add_option("--config", a->config_file, "YAML config (e.g. configs/tango.yaml)");
   c->add_option("--set", a->overrides, "override a setting: key=value (e.g. perception.classical.matcher.ratio=0.7)");
   c->add_flag("--json", a->json, "print JSON instead of the table");

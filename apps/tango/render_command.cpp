@@ -122,7 +122,8 @@ CommandRegistrar reg("render", [](CLI::App& app) {
   cmd->add_option("--config", o->config_file, "YAML file with house:, camera:, render: keys (the flags above win)");
   cmd->add_option("--set", o->overrides, "override a setting: key=value (house.*, camera.*, render.*)");
   cmd->add_flag("--topdown", o->topdown, "write a top-down view of the whole house instead");
-  cmd->add_option("--resolution", o->metres_per_pixel, withDefault("top-down metres per pixel", RenderOptions{}.metres_per_pixel));
+  cmd->add_option("--resolution", o->metres_per_pixel,
+                  withDefault("top-down metres per pixel", RenderOptions{}.metres_per_pixel));
   cmd->add_option("--out", o->out, "output PNG")->required();
   cmd->callback([o] { runRender(*o); });
 });

@@ -14,7 +14,8 @@ void SceneOptions::add(CLI::App* command) {
                       "mesh files or folders (glb/gltf/obj/ply/dae; HM3D <id>.glb + <id>.semantic.glb/.txt)");
   command->add_option("--scenes-root", scenes_root,
                       "folder the scene paths are stored relative to (default: the scenes' common parent)");
-  command->add_option("--episodes-per-scene", episodes_per_scene, withDefault("episodes per scene", sim::DatasetConfig{}.episodes_per_house));
+  command->add_option("--episodes-per-scene", episodes_per_scene,
+                      withDefault("episodes per scene", sim::DatasetConfig{}.episodes_per_house));
 }
 
 sim::DatasetIndex makeDatasetFromScenes(const SceneOptions& o, sim::DatasetConfig config, const std::string& out,

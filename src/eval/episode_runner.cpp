@@ -123,7 +123,7 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
   EpisodeResult result;
   result.key = key;
   result.perception = no_gt ? config_.perception_preset : "gt";
-  result.start_image = config_.start_image;
+  result.start_image = enumName(config_.start_image);
 
   // The Navigator of this run: gt sources know the goal instance, no-gt finds it in the
   // goal teach image (docs/reference.md §9.1) 
@@ -137,7 +137,7 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
             : nav::NavGoal::instance(goal.instance_id);
   // Known start: the start pose's teach image seeds the localiser (the reference's setup);
   // unknown: the first step searches the whole map, as on a robot.
-  const bool known_start = config_.start_image == "known";
+  const bool known_start = config_.start_image == StartImage::kKnown;
   nav::Navigator navigator(nav_config, map, nav_goal, context,
                            no_gt && known_start ? std::optional<int>(goal.start_index) : std::nullopt);
   const bool tango = nav_config.controller != nav::ControllerKind::kRoboHop;

@@ -7,6 +7,12 @@
 #include "nav/nav_modes.hpp"
 
 namespace tango::eval {
+
+const EnumNames<StartImage>& enumNames(StartImage) {
+  static const EnumNames<StartImage> k("start image", {{StartImage::kKnown, "known"}, {StartImage::kUnknown, "unknown"}});
+  return k;
+}
+
 namespace {
 
 // Every value must be a name of E's table (core/enum_names.hpp).
@@ -35,7 +41,6 @@ void EvalConfig::validate(const ConfigKey& key) const {
   require(success_distance_m > 0 && success_distance_m < 100, "{} = {}: expected in (0, 100)",
           key("success_distance_m"), success_distance_m);
   require(threads >= 0 && threads <= 256, "{} = {}: expected in [0, 256]", key("threads"), threads);
-  requireOneOf(key("start_image"), start_image, {"known", "unknown"});
   require(record_episodes >= 0, "{} = {}: expected >= 0", key("record_episodes"), record_episodes);
   perception::perceptionPreset(perception_preset);  // throws on unknown names
   perception.validate(key / "perception");

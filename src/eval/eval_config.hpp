@@ -6,6 +6,7 @@
 
 #include "control/controller_config.hpp"
 #include "core/config_key.hpp"
+#include "core/enum_names.hpp"
 #include "perception/perception_config.hpp"
 #include "sim/renderer.hpp"
 #include "topomap/gt_metric.hpp"
@@ -13,6 +14,13 @@
 #include "topomap/topological_goal.hpp"
 
 namespace tango::eval {
+
+// No-gt runs: whether the localiser is given the start pose's nearest teach image.
+enum class StartImage {
+  kKnown,    // given (the reference's setup)
+  kUnknown,  // not given: the first step searches the whole map, as on a robot
+};
+const EnumNames<StartImage>& enumNames(StartImage);
 
 struct EvalConfig {
   std::vector<std::string> controllers{"robohop", "tango"};  // robohop | tango | tango-noswitch
@@ -29,7 +37,7 @@ struct EvalConfig {
   std::vector<std::string> record_ids;  // ... and for these episodes (ids)
   bool record_failures = false;     // ... and for every run that does not succeed (run again to record it)
   bool trajectories = false;        // per-step CSV of every run (trajectory_csv.hpp)
-  std::string start_image = "known";  // no-gt: known = the start pose's nearest teach image seeds the localiser
+  StartImage start_image = StartImage::kKnown;  // no-gt: known = the start pose's nearest teach image seeds the localiser
                                       // (the reference's setup); unknown = not given (as on a real robot)
   std::string perception_preset = "classical";  // no-gt back-ends: gt | classical | dnn
   perception::PerceptionConfig perception = perception::perceptionPreset("classical");  // after the preset

@@ -235,7 +235,7 @@ PerceptionCheck checkEpisodePerception(const World& world, const sim::Episode& e
   std::optional<topomap::TopologicalGoalSource> source;
   if (goal_node)
     source.emplace(map, *matcher, goal_node->node, config.topological,
-                   config.start_image == "known" ? std::optional<int>(0) : std::nullopt);
+                   config.start_image == StartImage::kKnown ? std::optional<int>(0) : std::nullopt);
   else
     check.error = "no segment of the last teach image overlaps the goal instance: localisation not measured";
   const auto robot_segmenter = perception::makeSegmenter(pc, robot_ctx);

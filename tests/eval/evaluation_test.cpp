@@ -161,7 +161,7 @@ TEST(Evaluation, UnknownStartNoGtRunsRecordIt) {
   c.controllers = {"tango"};
   c.goal_sources = {"no-gt"};
   c.max_steps = 20;  // bookkeeping: the localiser starts without the teach image and the result says so
-  c.start_image = "unknown";
+  c.start_image = StartImage::kUnknown;
   evaluateDataset(dataset(), dir, c, false);
   const auto results = readResults(dir / "results.jsonl");
   ASSERT_EQ(results.size(), 2u);
@@ -169,7 +169,7 @@ TEST(Evaluation, UnknownStartNoGtRunsRecordIt) {
     EXPECT_EQ(r.start_image, "unknown");
     EXPECT_NE(r.outcome, Outcome::kError) << r.error;
   }
-  c.start_image = "known";  // another configuration: refused in the same folder
+  c.start_image = StartImage::kKnown;  // another configuration: refused in the same folder
   EXPECT_THROW(evaluateDataset(dataset(), dir, c, false), Error);
   EXPECT_THROW(loadEvalConfig("", {"start_image=maybe"}), Error);
 }
