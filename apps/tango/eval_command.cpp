@@ -78,6 +78,7 @@ void runEval(const EvalOptions& o) {
     if (isOutputDir(dataset, sim::kDatasetKind)) {
       // resuming: the same dataset or none
       sim::requireDatasetMadeWith(dataset, dc, o.scenes.given() ? "scenes" : "houses");
+      if (o.scenes.given()) requireDatasetFromScenes(dataset.string(), o.scenes, o.generate);
     } else if (o.scenes.given()) {
       makeDatasetFromScenes(o.scenes, dc, dataset.string(), o.quiet, o.generate);
     } else {

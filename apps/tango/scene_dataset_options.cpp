@@ -1,6 +1,10 @@
 #include "scene_dataset_options.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <cstdio>
+#include <set>
 
 #include "core/error.hpp"
 #include "help_text.hpp"
@@ -18,14 +22,34 @@ void SceneOptions::add(CLI::App* command) {
                       withDefault("episodes per scene", sim::DatasetConfig{}.episodes_per_house));
 }
 
-sim::DatasetIndex makeDatasetFromScenes(const SceneOptions& o, sim::DatasetConfig config, const std::string& out,
-                                        bool quiet, std::optional<int> max_scenes) {
+namespace {
+
+// The scenes the options name, at most `max_scenes` of them in name order.
+std::vector<sim::SceneFiles> selectedScenes(const SceneOptions& o, std::optional<int> max_scenes) {
   std::vector<std::filesystem::path> paths(o.scenes.begin(), o.scenes.end());
   std::vector<sim::SceneFiles> scenes = sim::findScenes(paths);
   if (max_scenes) {
     require(*max_scenes >= 1, "--generate {} with --scenes: expected at least one scene", *max_scenes);
     if (static_cast<int>(scenes.size()) > *max_scenes) scenes.resize(static_cast<std::size_t>(*max_scenes));
   }
+  return scenes;
+}
+
+}  // namespace
+
+void requireDatasetFromScenes(const std::string& dataset, const SceneOptions& o, std::optional<int> max_scenes) {
+  std::set<std::string> wanted, made;
+  for (const auto& s : selectedScenes(o, max_scenes)) wanted.insert(s.name);
+  const sim::DatasetIndex index = sim::loadDatasetIndex(dataset);
+  for (const auto& s : index.scenes) made.insert(s.name);
+  for (const auto& s : index.skipped_scenes) made.insert(s.name);
+  require(wanted == made, "dataset '{}' was made from other scenes ({}): expected {}; use another output folder or "
+          "remove it", dataset, fmt::format("{}", fmt::join(made, ", ")), fmt::format("{}", fmt::join(wanted, ", ")));
+}
+
+sim::DatasetIndex makeDatasetFromScenes(const SceneOptions& o, sim::DatasetConfig config, const std::string& out,
+                                        bool quiet, std::optional<int> max_scenes) {
+  std::vector<sim::SceneFiles> scenes = selectedScenes(o, max_scenes);
   if (o.episodes_per_scene) config.episodes_per_house = *o.episodes_per_scene;
   config.validate();
   const std::filesystem::path root =

@@ -27,4 +27,10 @@ struct SceneOptions {
 sim::DatasetIndex makeDatasetFromScenes(const SceneOptions& options, sim::DatasetConfig config, const std::string& out,
                                         bool quiet, std::optional<int> max_scenes = std::nullopt);
 
+// A dataset made earlier from scenes (eval --generate resuming into OUT/dataset) must have
+// been made from the same scenes (by name; hosted or skipped) as these options find.
+// tango::Error naming both lists otherwise.
+void requireDatasetFromScenes(const std::string& dataset, const SceneOptions& options,
+                              std::optional<int> max_scenes = std::nullopt);
+
 }  // namespace tango::app

@@ -76,13 +76,18 @@ TEST(DatasetScenesCommand, MakesAMovableDatasetFromHm3dFoldersAndEvaluatesIt) {
 TEST(DatasetScenesCommand, EvalGeneratesFromScenes) {
   const fs::path dir = test::tempDir("generate");
   test::writeSceneAsHm3d(sim::generateHouse(4), dir / "val/00800-ABCDEFGHIJK", "ABCDEFGHIJK");
-  const test::CommandRun r = test::runTango("eval --scenes " + (dir / "val").string() +
-                                            " --episodes-per-scene 1 --goal-source gt-metric --controllers tango "
-                                            "--difficulty easy --no-pictures -q --threads 1 --out " +
-                                            (dir / "ev").string());
+  const std::string eval = "eval --scenes " + (dir / "val").string() +
+                           " --episodes-per-scene 1 --goal-source gt-metric --controllers tango "
+                           "--difficulty easy --no-pictures -q --threads 1 --out " + (dir / "ev").string();
+  const test::CommandRun r = test::runTango(eval);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::is_regular_file(dir / "ev/dataset/dataset.json"));
   EXPECT_EQ(lines(dir / "ev/results.jsonl"), 1u);
+  const test::CommandRun again = test::runTango(eval);  // the same scenes: resumes
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  // Before: OUT/dataset made from other scene files was reused as long as the settings matched.
+  test::writeSceneAsHm3d(sim::generateHouse(5), dir / "val/00801-LMNOPQRSTUV", "LMNOPQRSTUV");
+  expectError(test::runTango(eval), "was made from other scenes (ABCDEFGHIJK): expected ABCDEFGHIJK, LMNOPQRSTUV");
 }
 
 TEST(DatasetScenesCommand, NamesBadInput) {
