@@ -51,8 +51,9 @@ TreeReport checkTree() {
   std::vector<std::pair<std::string, std::vector<std::string>>> leaves;
   numericLeaves(fieldsOf(probe), "", leaves);
   TreeReport report;
-  for (const auto& [key, values] : leaves)
-    for (const auto& value : values) {
+  for (const auto& leaf : leaves)
+    for (const auto& value : leaf.second) {
+      const std::string& key = leaf.first;  // not a structured binding: clang 14 cannot capture those
       C config;
       const std::string message = test::errorMessage([&] { applyOverrides(config, {key + "=" + value}); });
       if (message == "no error") continue;
