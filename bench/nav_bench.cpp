@@ -11,6 +11,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 
 #include "control/tango_controller.hpp"
 #include "eval/navmesh_oracle.hpp"
@@ -21,6 +22,8 @@
 #include "perception/traversability.hpp"
 #include "sim/episode_generator.hpp"
 #include "sim/house_generator.hpp"
+#include "topomap/goal_mask.hpp"
+#include "topomap/localizer.hpp"
 #include "topomap/map_builder.hpp"
 #include "topomap/topological_goal.hpp"
 
@@ -66,6 +69,12 @@ const Fixture& fixture() {
 }
 
 using Clock = std::chrono::steady_clock;
+
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 // Runs `components(j)` and `navigator(j)` on frame j, alternately, and reports both.
 template <class Components, class Nav, class Reset>
@@ -199,6 +208,93 @@ void BM_ClassicalNoGtStep(benchmark::State& state) {
       });
 }
 BENCHMARK(BM_ClassicalNoGtStep)->Unit(benchmark::kMillisecond)->Iterations(120);
+
+// The classical no-gt step's parts, each timed on its own over the same frames (one core,
+// robot camera): what to attack first. The localiser starts at image 0 as the
+// Navigator's does; each counter is the mean per step in milliseconds of this thread's
+// CPU time (on a shared machine wall time also counts the other jobs' turns).
+void BM_ClassicalNoGtParts(benchmark::State& state) {
+  const Fixture& f = fixture();
+  const CameraConfig& camera = f.episode.robot_camera;
+  const perception::PerceptionConfig classical = perception::perceptionPreset("classical");
+  const perception::PerceptionContext teach_ctx{f.episode.teach_camera, &f.world->categories};
+  const perception::PerceptionContext robot_ctx{camera, &f.world->categories};
+  auto map_matcher = perception::makeSegmentMatcher(classical, teach_ctx);
+  topomap::MapMetadata meta;
+  meta.camera = f.episode.teach_camera;
+  meta.perception = classical;
+  const auto teach_segmenter = perception::makeSegmenter(classical, teach_ctx);
+  const auto map = std::make_shared<const nav::NavMap>(
+      topomap::buildMap(f.teach, *teach_segmenter, *map_matcher, {}, meta), std::move(map_matcher));
+  const cv::Mat goal_mask = f.teach.back().instances == static_cast<int>(f.episode.goal_instance_id);
+  const int goal_image = map->map().imageCount() - 1;
+  const int goal_node = topomap::selectGoalNode(map->map(), goal_image, goal_mask)->node;
+  const nav::NavigatorConfig config = navigatorConfig(nav::GoalSourceKind::kTopological, classical);
+  const topomap::GlobalPlanner planner(map->map().graph, topomap::goalTargets(map->map().graph, goal_node,
+                                                                              config.topological.planner.use_goal_nbrs));
+  const auto segmenter = perception::makeSegmenter(classical, robot_ctx);
+  const auto depth = perception::makeDepthSource(classical, robot_ctx);
+  const auto traversability = perception::makeTraversability(classical, robot_ctx);
+  control::TangoControllerConfig tango = config.tango;
+  tango.bev.camera_height_m = camera.height_m;
+  auto controller = std::make_unique<control::TangoController>(tango, control::controllerIntrinsics(camera, false));
+  const auto makeLocalizer = [&] {
+    const topomap::MapLocalizationData& data = map->localization();
+    return std::make_unique<topomap::Localizer>(map->map(), map->matcher(), data.features, goal_image,
+                                                config.topological.localizer, 0, data.places);
+  };
+  auto localizer = makeLocalizer();
+  enum Part { kSegment, kFeatures, kLocalize, kGoalMask, kDepth, kTraversability, kController, kParts };
+  const char* const names[kParts] = {"segment_ms", "features_ms", "localize_ms", "goal_mask_ms",
+                                     "depth_ms",   "traversable_ms", "controller_ms"};
+  double seconds[kParts] = {};
+  double t = threadCpuSeconds();
+  const auto lap = [&](Part p) {
+    const double now = threadCpuSeconds();
+    seconds[p] += now - t;
+    t = now;
+  };
+  const std::size_t n = f.views.size();
+  std::size_t j = 0, lost = 0;
+  for (auto _ : state) {
+    if (j == n) {
+      localizer = makeLocalizer();
+      controller->reset();
+      j = 0;
+    }
+    const Observation& obs = f.views[j++];
+    t = threadCpuSeconds();
+    const perception::Segments segments = segmenter->segment(obs);
+    lap(kSegment);
+    const auto features = map->matcher().extract(obs, segments);
+    lap(kFeatures);
+    const topomap::LocalizeResult loc = localizer->localize(obs, *features, segments);
+    lap(kLocalize);
+    const topomap::GoalMask mask = topomap::topologicalGoalMask(segments, loc.matches, planner, loc.lost());
+    lap(kGoalMask);
+    control::ControlInput in;
+    in.depth = depth->depth(obs);
+    lap(kDepth);
+    in.traversable = traversability->traversable(obs, segments, in.depth);
+    lap(kTraversability);
+    in.goal_mask = mask.costs;
+    std::vector<control::SegmentCost> pairs;
+    for (const auto& p : mask.pairs) pairs.push_back({p.cost, p.centroid.x(), p.centroid.y()});
+    in.segments = std::move(pairs);
+    benchmark::DoNotOptimize(controller->step(in));
+    lap(kController);
+    lost += loc.lost() ? 1 : 0;
+  }
+  const double steps = static_cast<double>(state.iterations());
+  double total = 0;
+  for (int p = 0; p < kParts; ++p) {
+    state.counters[names[p]] = 1e3 * seconds[p] / steps;
+    total += seconds[p];
+  }
+  state.counters["sum_ms"] = 1e3 * total / steps;
+  state.counters["lost_pct"] = 100.0 * static_cast<double>(lost) / steps;
+}
+BENCHMARK(BM_ClassicalNoGtParts)->Unit(benchmark::kMillisecond)->Iterations(120);
 
 }  // namespace
 }  // namespace tango

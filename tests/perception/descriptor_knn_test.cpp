@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/features2d.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/error.hpp"
 #include "perception/classical_fixtures.hpp"
@@ -50,6 +51,36 @@ INSTANTIATE_TEST_SUITE_P(Shapes, DescriptorKnnTest,
                          ::testing::Values(std::tuple{CV_32FC1, 97, 130, 128}, std::tuple{CV_32FC1, 64, 64, 128},
                                            std::tuple{CV_32FC1, 13, 7, 19}, std::tuple{CV_8UC1, 101, 66, 32},
                                            std::tuple{CV_8UC1, 20, 20, 61}));
+
+// Byte-valued rows (SIFT's) take the int16 scan, other floats the float scan: both must
+// give brute force's neighbours. Halves and values above 255 are not byte-valued.
+TEST(DescriptorKnn, FloatsThatAreNotBytesEqualBruteForce) {
+  for (const double scale : {0.5, 8.0}) {
+    const cv::Mat a = randomDescriptors(37, 128, CV_32FC1, 10) * scale;
+    const cv::Mat b = randomDescriptors(29, 128, CV_32FC1, 11) * scale;
+    const TwoNearestBothWays nn = twoNearestBothWays(a, b);
+    expectLikeBruteForce(a, b, nn.forward);
+    expectLikeBruteForce(b, a, nn.backward);
+  }
+}
+
+// SIFT's own descriptors (byte-valued floats) through the int16 scan: exactly brute force's
+// squared distances, so the same neighbours and distances to float rounding.
+TEST(DescriptorKnn, SiftDescriptorsEqualBruteForce) {
+  cv::Mat image(240, 320, CV_8UC1);
+  cv::randu(image, 0, 256);
+  cv::GaussianBlur(image, image, cv::Size(0, 0), 2.0);
+  const auto sift = cv::SIFT::create(300);
+  std::vector<cv::KeyPoint> ka, kb;
+  cv::Mat a, b;
+  sift->detectAndCompute(image, cv::noArray(), ka, a);
+  sift->detectAndCompute(image(cv::Rect(8, 6, 300, 220)).clone(), cv::noArray(), kb, b);
+  ASSERT_GT(a.rows, 50);  // enough rows to cover many tiles
+  ASSERT_GT(b.rows, 50);
+  const TwoNearestBothWays nn = twoNearestBothWays(a, b);
+  expectLikeBruteForce(a, b, nn.forward);
+  expectLikeBruteForce(b, a, nn.backward);
+}
 
 TEST(DescriptorKnn, OneCandidateHasNoSecondAndPassesTheRatio) {
   const cv::Mat a = randomDescriptors(5, 128, CV_32FC1, 3);

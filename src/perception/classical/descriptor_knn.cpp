@@ -3,9 +3,14 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include "core/error.hpp"
 #include "core/simd.hpp"
+
+#if TANGO_HAVE_X86_DISPATCH
+#include <immintrin.h>
+#endif
 
 namespace tango::perception {
 namespace {
@@ -102,16 +107,160 @@ template <class Distance>
 }
 #endif
 
+#if TANGO_HAVE_X86_DISPATCH
+// Byte-valued float rows (what OpenCV's SIFT returns: it saturates every value to 0..255)
+// as int16, padded with zeros to whole 16-lane blocks and to whole tiles of rows, with
+// their squared norms: then |a − b|² = |a|² + |b|² − 2 a·b is exact in int32, and
+// _mm256_madd_epi16 makes 16 products per instruction. The float scan's sums are exact
+// too (integers below 2^24), so both give the same distances and the same neighbours.
+constexpr int kIntTile = 4;     // rows per tile are padded to this
+constexpr int kIntBlock = 32;   // row length is padded to this many int16 (one 512-bit register)
+
+bool byteValued(const cv::Mat& m) {
+  for (int r = 0; r < m.rows; ++r) {
+    const float* row = m.ptr<float>(r);
+    for (int c = 0; c < m.cols; ++c)
+      if (!(row[c] >= 0.f && row[c] <= 255.f && row[c] == std::floor(row[c]))) return false;
+  }
+  return true;
+}
+
+struct Int16Rows {
+  int stride = 0;                   // int16 per row, a multiple of kIntBlock
+  std::vector<std::int16_t> data;   // rows rounded up to a multiple of kIntTile, zeros after the last
+  std::vector<std::int32_t> norms;  // squared norm per row
+  const std::int16_t* row(int r) const { return data.data() + static_cast<std::size_t>(r) * stride; }
+};
+
+Int16Rows toInt16(const cv::Mat& m) {
+  Int16Rows out;
+  out.stride = (m.cols + kIntBlock - 1) / kIntBlock * kIntBlock;
+  const int rows = (m.rows + kIntTile - 1) / kIntTile * kIntTile;
+  out.data.assign(static_cast<std::size_t>(rows) * out.stride, 0);
+  out.norms.assign(static_cast<std::size_t>(rows), 0);
+  for (int r = 0; r < m.rows; ++r) {
+    const float* src = m.ptr<float>(r);
+    std::int16_t* dst = out.data.data() + static_cast<std::size_t>(r) * out.stride;
+    std::int32_t norm = 0;
+    for (int c = 0; c < m.cols; ++c) {
+      dst[c] = static_cast<std::int16_t>(src[c]);
+      norm += dst[c] * dst[c];
+    }
+    out.norms[r] = norm;
+  }
+  return out;
+}
+
+// Offers a tile row's squared distances from its dot products with up to four b rows.
+inline void offerDots(const Int16Rows& a, const Int16Rows& b, int i, int j0, int nb, const std::int32_t dot[4],
+                      TwoNearestBothWays& out) {
+  for (int c = 0; c < nb; ++c) {
+    const float d = static_cast<float>(a.norms[i] + b.norms[j0 + c] - 2 * dot[c]);
+    offer(out.forward[i], d, j0 + c);
+    offer(out.backward[j0 + c], d, i);
+  }
+}
+
+// Lane c of the result is the sum of the 8 lanes of h[c].
+[[gnu::target("avx2")]] inline __m128i sum4(const __m256i h[4]) {
+  const __m256i s = _mm256_hadd_epi32(_mm256_hadd_epi32(h[0], h[1]), _mm256_hadd_epi32(h[2], h[3]));
+  return _mm_add_epi32(_mm256_castsi256_si128(s), _mm256_extracti128_si256(s, 1));
+}
+
+// Squared L2 of byte-valued rows by int16 dot products, tile by tile in the float scan's
+// order (the same ties): 2 × 4 rows, whose 8 accumulators and 6 loads fit AVX2's 16 registers.
+[[gnu::target("avx2")]] void scanInt16Avx2(const Int16Rows& a, int rows_a, const Int16Rows& b, int rows_b,
+                                           TwoNearestBothWays& out) {
+  constexpr int kA = 2;
+  const int blocks = a.stride / 16;
+  for (int i0 = 0; i0 < rows_a; i0 += kA) {
+    for (int j0 = 0; j0 < rows_b; j0 += kIntTile) {
+      __m256i acc[kA][kIntTile];
+      for (auto& row : acc)
+        for (auto& x : row) x = _mm256_setzero_si256();
+      for (int k = 0; k < blocks; ++k) {
+        __m256i vb[kIntTile];
+        for (int c = 0; c < kIntTile; ++c)
+          vb[c] = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(b.row(j0 + c) + 16 * k));
+        for (int r = 0; r < kA; ++r) {
+          const __m256i va = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(a.row(i0 + r) + 16 * k));
+          for (int c = 0; c < kIntTile; ++c) acc[r][c] = _mm256_add_epi32(acc[r][c], _mm256_madd_epi16(va, vb[c]));
+        }
+      }
+      for (int r = 0; r < std::min(kA, rows_a - i0); ++r) {
+        alignas(16) std::int32_t dot[4];
+        _mm_store_si128(reinterpret_cast<__m128i*>(dot), sum4(acc[r]));
+        offerDots(a, b, i0 + r, j0, std::min(kIntTile, rows_b - j0), dot, out);
+      }
+    }
+  }
+}
+
+// The same with 512-bit registers: 4 × 4 rows (16 accumulators and 8 loads of 32).
+// GCC 12's AVX-512 headers start some intrinsics from an undefined register and warn
+// about it (GCC bug 105593, fixed in 13): not this code's values.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+[[gnu::target("avx2,avx512f,avx512bw")]] void scanInt16Avx512(const Int16Rows& a, int rows_a, const Int16Rows& b,
+                                                              int rows_b, TwoNearestBothWays& out) {
+  const int blocks = a.stride / kIntBlock;
+  for (int i0 = 0; i0 < rows_a; i0 += kIntTile) {
+    for (int j0 = 0; j0 < rows_b; j0 += kIntTile) {
+      __m512i acc[kIntTile][kIntTile];
+      for (auto& row : acc)
+        for (auto& x : row) x = _mm512_setzero_si512();
+      for (int k = 0; k < blocks; ++k) {
+        __m512i vb[kIntTile];
+        for (int c = 0; c < kIntTile; ++c) vb[c] = _mm512_loadu_si512(b.row(j0 + c) + kIntBlock * k);
+        for (int r = 0; r < kIntTile; ++r) {
+          const __m512i va = _mm512_loadu_si512(a.row(i0 + r) + kIntBlock * k);
+          for (int c = 0; c < kIntTile; ++c) acc[r][c] = _mm512_add_epi32(acc[r][c], _mm512_madd_epi16(va, vb[c]));
+        }
+      }
+      for (int r = 0; r < std::min(kIntTile, rows_a - i0); ++r) {
+        __m256i h[kIntTile];
+        for (int c = 0; c < kIntTile; ++c)
+          h[c] = _mm512_castsi512_si256(_mm512_add_epi32(acc[r][c], _mm512_shuffle_i64x2(acc[r][c], acc[r][c], 0xEE)));
+        alignas(16) std::int32_t dot[4];
+        _mm_store_si128(reinterpret_cast<__m128i*>(dot), sum4(h));
+        offerDots(a, b, i0 + r, j0, std::min(kIntTile, rows_b - j0), dot, out);
+      }
+    }
+  }
+}
+
+#pragma GCC diagnostic pop
+
+// The int16 scan for this CPU; false (nothing done) without AVX2 or for rows that are
+// not byte-valued.
+bool scanBytes(const cv::Mat& a, const cv::Mat& b, TwoNearestBothWays& out) {
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  static const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw");
+  if (!avx2 || a.type() != CV_32FC1 || !byteValued(a) || !byteValued(b)) return false;
+  const Int16Rows ia = toInt16(a), ib = toInt16(b);
+  if (avx512)
+    scanInt16Avx512(ia, a.rows, ib, b.rows, out);
+  else
+    scanInt16Avx2(ia, a.rows, ib, b.rows, out);
+  return true;
+}
+#endif
+
 // The scan for this CPU, then distances as reported (L2 from squared L2).
 template <class Distance>
 void nearestBothWays(const cv::Mat& a, const cv::Mat& b, TwoNearestBothWays& out) {
 #if TANGO_HAVE_X86_DISPATCH
   static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("popcnt");
-  if (avx2)
+  // SIFT's byte-valued rows take the int16 scan; the rest the one for their type.
+  if (std::is_same_v<Distance, SquaredL2> && scanBytes(a, b, out)) {
+  } else if (avx2) {
     scanAvx2<Distance>(a, b, out);
-  else
-#endif
+  } else {
     scan<Distance>(a, b, out);
+  }
+#else
+  scan<Distance>(a, b, out);
+#endif
   for (auto* side : {&out.forward, &out.backward})
     for (TwoNearest& t : *side) {
       t.d1 = Distance::finish(t.d1);
