@@ -196,7 +196,16 @@ inline void offerDots(const Int16Rows& a, const Int16Rows& b, int i, int j0, int
   }
 }
 
-// The same with 512-bit registers: 4 × 4 rows (16 accumulators and 8 loads of 32).
+// Lanes 4r + c of a 4 × 4 tile with r < rows and c < cols.
+inline __mmask16 tileMask(int rows, int cols) {
+  const unsigned row = (1u << std::min(cols, 4)) - 1u;
+  unsigned mask = 0;
+  for (int r = 0; r < std::min(rows, 4); ++r) mask |= row << (4 * r);
+  return static_cast<__mmask16>(mask);
+}
+
+// The same with 512-bit registers: 4 × 4 rows (16 accumulators and 8 loads of 32), and
+// the tile's distances compared with the rows' second nearest at once.
 // GCC 12's AVX-512 headers start some intrinsics from an undefined register and warn
 // about it (GCC bug 105593, fixed in 13): not this code's values.
 #pragma GCC diagnostic push
@@ -204,6 +213,10 @@ inline void offerDots(const Int16Rows& a, const Int16Rows& b, int i, int j0, int
 [[gnu::target("avx2,avx512f,avx512bw")]] void scanInt16Avx512(const Int16Rows& a, int rows_a, const Int16Rows& b,
                                                               int rows_b, TwoNearestBothWays& out) {
   const int blocks = a.stride / kIntBlock;
+  const __m512i kRowLanes = _mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
+  // Each row's current second-nearest distance, padded to whole tiles.
+  std::vector<float> second_nearest_a(a.norms.size(), std::numeric_limits<float>::infinity());
+  std::vector<float> second_nearest_b(b.norms.size(), std::numeric_limits<float>::infinity());
   for (int i0 = 0; i0 < rows_a; i0 += kIntTile) {
     for (int j0 = 0; j0 < rows_b; j0 += kIntTile) {
       __m512i acc[kIntTile][kIntTile];
@@ -217,13 +230,34 @@ inline void offerDots(const Int16Rows& a, const Int16Rows& b, int i, int j0, int
           for (int c = 0; c < kIntTile; ++c) acc[r][c] = _mm512_add_epi32(acc[r][c], _mm512_madd_epi16(va, vb[c]));
         }
       }
-      for (int r = 0; r < std::min(kIntTile, rows_a - i0); ++r) {
+      // The tile's 16 squared distances (lane 4r + c), as floats (exact below 2^24).
+      alignas(64) std::int32_t dots[16];
+      for (int r = 0; r < kIntTile; ++r) {
         __m256i h[kIntTile];
         for (int c = 0; c < kIntTile; ++c)
           h[c] = _mm512_castsi512_si256(_mm512_add_epi32(acc[r][c], _mm512_shuffle_i64x2(acc[r][c], acc[r][c], 0xEE)));
-        alignas(16) std::int32_t dot[4];
-        _mm_store_si128(reinterpret_cast<__m128i*>(dot), sum4(h));
-        offerDots(a, b, i0 + r, j0, std::min(kIntTile, rows_b - j0), dot, out);
+        _mm_store_si128(reinterpret_cast<__m128i*>(dots + 4 * r), sum4(h));
+      }
+      const __m512i norm_a = _mm512_permutexvar_epi32(
+          kRowLanes, _mm512_castsi128_si512(_mm_loadu_si128(reinterpret_cast<const __m128i*>(&a.norms[i0]))));
+      const __m512i norm_b = _mm512_broadcast_i32x4(_mm_loadu_si128(reinterpret_cast<const __m128i*>(&b.norms[j0])));
+      const __m512 d = _mm512_cvtepi32_ps(
+          _mm512_sub_epi32(_mm512_add_epi32(norm_a, norm_b), _mm512_slli_epi32(_mm512_load_si512(dots), 1)));
+      // Most pairs are farther than both rows' second nearest so far: offer only the others.
+      const __m512 second_a = _mm512_permutexvar_ps(kRowLanes, _mm512_castps128_ps512(_mm_loadu_ps(&second_nearest_a[i0])));
+      const __m512 second_b = _mm512_broadcast_f32x4(_mm_loadu_ps(&second_nearest_b[j0]));
+      __mmask16 closer = (_mm512_cmp_ps_mask(d, second_a, _CMP_LT_OQ) | _mm512_cmp_ps_mask(d, second_b, _CMP_LT_OQ)) &
+                         tileMask(rows_a - i0, rows_b - j0);
+      if (!closer) continue;
+      alignas(64) float dist[16];
+      _mm512_store_ps(dist, d);
+      for (; closer; closer &= closer - 1) {  // lowest lane first: the float scan's order
+        const int lane = __builtin_ctz(closer);
+        const int i = i0 + lane / 4, j = j0 + lane % 4;
+        offer(out.forward[i], dist[lane], j);
+        offer(out.backward[j], dist[lane], i);
+        second_nearest_a[i] = out.forward[i].d2;
+        second_nearest_b[j] = out.backward[j].d2;
       }
     }
   }
