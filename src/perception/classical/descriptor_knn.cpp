@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <type_traits>
 
 #include "core/error.hpp"
@@ -109,21 +110,12 @@ template <class Distance>
 
 #if TANGO_HAVE_X86_DISPATCH
 // Byte-valued float rows (what OpenCV's SIFT returns: it saturates every value to 0..255)
-// as int16, padded with zeros to whole 16-lane blocks and to whole tiles of rows, with
+// as int16, padded with zeros to whole 512-bit blocks and to whole tiles of rows, with
 // their squared norms: then |a − b|² = |a|² + |b|² − 2 a·b is exact in int32, and
 // _mm256_madd_epi16 makes 16 products per instruction. The float scan's sums are exact
 // too (integers below 2^24), so both give the same distances and the same neighbours.
 constexpr int kIntTile = 4;     // rows per tile are padded to this
 constexpr int kIntBlock = 32;   // row length is padded to this many int16 (one 512-bit register)
-
-bool byteValued(const cv::Mat& m) {
-  for (int r = 0; r < m.rows; ++r) {
-    const float* row = m.ptr<float>(r);
-    for (int c = 0; c < m.cols; ++c)
-      if (!(row[c] >= 0.f && row[c] <= 255.f && row[c] == std::floor(row[c]))) return false;
-  }
-  return true;
-}
 
 struct Int16Rows {
   int stride = 0;                   // int16 per row, a multiple of kIntBlock
@@ -132,7 +124,8 @@ struct Int16Rows {
   const std::int16_t* row(int r) const { return data.data() + static_cast<std::size_t>(r) * stride; }
 };
 
-Int16Rows toInt16(const cv::Mat& m) {
+// nullopt unless every value of the CV_32F rows is an integer in 0..255.
+std::optional<Int16Rows> toInt16(const cv::Mat& m) {
   Int16Rows out;
   out.stride = (m.cols + kIntBlock - 1) / kIntBlock * kIntBlock;
   const int rows = (m.rows + kIntTile - 1) / kIntTile * kIntTile;
@@ -143,7 +136,9 @@ Int16Rows toInt16(const cv::Mat& m) {
     std::int16_t* dst = out.data.data() + static_cast<std::size_t>(r) * out.stride;
     std::int32_t norm = 0;
     for (int c = 0; c < m.cols; ++c) {
+      if (!(src[c] >= 0.f && src[c] <= 255.f)) return std::nullopt;  // NaN too
       dst[c] = static_cast<std::int16_t>(src[c]);
+      if (static_cast<float>(dst[c]) != src[c]) return std::nullopt;
       norm += dst[c] * dst[c];
     }
     out.norms[r] = norm;
@@ -270,12 +265,15 @@ inline __mmask16 tileMask(int rows, int cols) {
 bool scanBytes(const cv::Mat& a, const cv::Mat& b, TwoNearestBothWays& out) {
   static const bool avx2 = __builtin_cpu_supports("avx2");
   static const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw");
-  if (!avx2 || a.type() != CV_32FC1 || !byteValued(a) || !byteValued(b)) return false;
-  const Int16Rows ia = toInt16(a), ib = toInt16(b);
+  if (!avx2 || a.type() != CV_32FC1) return false;
+  const std::optional<Int16Rows> ia = toInt16(a);
+  if (!ia) return false;
+  const std::optional<Int16Rows> ib = toInt16(b);
+  if (!ib) return false;
   if (avx512)
-    scanInt16Avx512(ia, a.rows, ib, b.rows, out);
+    scanInt16Avx512(*ia, a.rows, *ib, b.rows, out);
   else
-    scanInt16Avx2(ia, a.rows, ib, b.rows, out);
+    scanInt16Avx2(*ia, a.rows, *ib, b.rows, out);
   return true;
 }
 #endif
