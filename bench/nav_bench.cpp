@@ -230,8 +230,9 @@ void BM_ClassicalNoGtParts(benchmark::State& state) {
   const int goal_image = map->map().imageCount() - 1;
   const int goal_node = topomap::selectGoalNode(map->map(), goal_image, goal_mask)->node;
   const nav::NavigatorConfig config = navigatorConfig(nav::GoalSourceKind::kTopological, classical);
-  const topomap::GlobalPlanner planner(map->map().graph, topomap::goalTargets(map->map().graph, goal_node,
-                                                                              config.topological.planner.use_goal_nbrs));
+  const bool use_goal_nbrs = config.topological.planner.use_goal_nbrs;
+  const topomap::GlobalPlanner planner(map->map().graph,
+                                       topomap::goalTargets(map->map().graph, goal_node, use_goal_nbrs));
   const auto segmenter = perception::makeSegmenter(classical, robot_ctx);
   const auto depth = perception::makeDepthSource(classical, robot_ctx);
   const auto traversability = perception::makeTraversability(classical, robot_ctx);

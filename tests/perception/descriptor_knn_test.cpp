@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -80,6 +82,32 @@ TEST(DescriptorKnn, SiftDescriptorsEqualBruteForce) {
   const TwoNearestBothWays nn = twoNearestBothWays(a, b);
   expectLikeBruteForce(a, b, nn.forward);
   expectLikeBruteForce(b, a, nn.backward);
+}
+
+// Packed once and passed in (the map side of localisation): the same neighbours.
+TEST(DescriptorKnn, PackedRowsGiveTheSameNeighbours) {
+  const cv::Mat a = randomDescriptors(45, 128, CV_32FC1, 12);
+  const cv::Mat b = randomDescriptors(23, 128, CV_32FC1, 13);
+  const PackedDescriptors pa = packDescriptors(a), pb = packDescriptors(b);
+  const TwoNearestBothWays nn = twoNearestBothWays(a, b, &pa, &pb);
+  expectLikeBruteForce(a, b, nn.forward);
+  expectLikeBruteForce(b, a, nn.backward);
+}
+
+TEST(DescriptorKnn, OnlyByteValuedFloatRowsPack) {
+  EXPECT_FALSE(packDescriptors(randomDescriptors(4, 32, CV_8UC1, 14)).valid);             // Hamming rows
+  EXPECT_FALSE(packDescriptors(randomDescriptors(4, 128, CV_32FC1, 15) * 0.5).valid);     // halves
+  EXPECT_FALSE(packDescriptors(randomDescriptors(4, 128, CV_32FC1, 16) + 256.0).valid);  // above a byte
+  cv::Mat nan = randomDescriptors(4, 128, CV_32FC1, 17);
+  nan.at<float>(2, 5) = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_FALSE(packDescriptors(nan).valid);
+}
+
+TEST(DescriptorKnn, PackedRowsOfOtherDescriptorsAreErrors) {
+  const cv::Mat a = randomDescriptors(8, 128, CV_32FC1, 18);
+  const PackedDescriptors other = packDescriptors(randomDescriptors(9, 128, CV_32FC1, 19));
+  if (!other.valid) GTEST_SKIP() << "no AVX2: rows do not pack, the float scan ignores them";
+  EXPECT_THROW(twoNearestBothWays(a, a, &other, nullptr), Error);
 }
 
 TEST(DescriptorKnn, OneCandidateHasNoSecondAndPassesTheRatio) {

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <optional>
 #include <type_traits>
 
 #include "core/error.hpp"
@@ -109,46 +108,16 @@ template <class Distance>
 #endif
 
 #if TANGO_HAVE_X86_DISPATCH
-// Byte-valued float rows (what OpenCV's SIFT returns: it saturates every value to 0..255)
-// as int16, padded with zeros to whole 512-bit blocks and to whole tiles of rows, with
-// their squared norms: then |a − b|² = |a|² + |b|² − 2 a·b is exact in int32, and
-// _mm256_madd_epi16 makes 16 products per instruction. The float scan's sums are exact
-// too (integers below 2^24), so both give the same distances and the same neighbours.
+// Packed rows (packDescriptors: byte-valued, as int16, zero-padded to whole 512-bit blocks
+// and whole tiles of rows): |a − b|² = |a|² + |b|² − 2 a·b is exact in int32, and
+// madd_epi16 makes 16 (AVX2) or 32 (AVX-512) products per instruction. The float scan's
+// sums are exact too (integers below 2^24): the same distances, the same neighbours.
 constexpr int kIntTile = 4;     // rows per tile are padded to this
 constexpr int kIntBlock = 32;   // row length is padded to this many int16 (one 512-bit register)
 
-struct Int16Rows {
-  int stride = 0;                   // int16 per row, a multiple of kIntBlock
-  std::vector<std::int16_t> data;   // rows rounded up to a multiple of kIntTile, zeros after the last
-  std::vector<std::int32_t> norms;  // squared norm per row
-  const std::int16_t* row(int r) const { return data.data() + static_cast<std::size_t>(r) * stride; }
-};
-
-// nullopt unless every value of the CV_32F rows is an integer in 0..255.
-std::optional<Int16Rows> toInt16(const cv::Mat& m) {
-  Int16Rows out;
-  out.stride = (m.cols + kIntBlock - 1) / kIntBlock * kIntBlock;
-  const int rows = (m.rows + kIntTile - 1) / kIntTile * kIntTile;
-  out.data.assign(static_cast<std::size_t>(rows) * out.stride, 0);
-  out.norms.assign(static_cast<std::size_t>(rows), 0);
-  for (int r = 0; r < m.rows; ++r) {
-    const float* src = m.ptr<float>(r);
-    std::int16_t* dst = out.data.data() + static_cast<std::size_t>(r) * out.stride;
-    std::int32_t norm = 0;
-    for (int c = 0; c < m.cols; ++c) {
-      if (!(src[c] >= 0.f && src[c] <= 255.f)) return std::nullopt;  // NaN too
-      dst[c] = static_cast<std::int16_t>(src[c]);
-      if (static_cast<float>(dst[c]) != src[c]) return std::nullopt;
-      norm += dst[c] * dst[c];
-    }
-    out.norms[r] = norm;
-  }
-  return out;
-}
-
 // Offers a tile row's squared distances from its dot products with up to four b rows.
-inline void offerDots(const Int16Rows& a, const Int16Rows& b, int i, int j0, int nb, const std::int32_t dot[4],
-                      TwoNearestBothWays& out) {
+inline void offerDots(const PackedDescriptors& a, const PackedDescriptors& b, int i, int j0, int nb,
+                      const std::int32_t dot[4], TwoNearestBothWays& out) {
   for (int c = 0; c < nb; ++c) {
     const float d = static_cast<float>(a.norms[i] + b.norms[j0 + c] - 2 * dot[c]);
     offer(out.forward[i], d, j0 + c);
@@ -164,8 +133,8 @@ inline void offerDots(const Int16Rows& a, const Int16Rows& b, int i, int j0, int
 
 // Squared L2 of byte-valued rows by int16 dot products, tile by tile in the float scan's
 // order (the same ties): 2 × 4 rows, whose 8 accumulators and 6 loads fit AVX2's 16 registers.
-[[gnu::target("avx2")]] void scanInt16Avx2(const Int16Rows& a, int rows_a, const Int16Rows& b, int rows_b,
-                                           TwoNearestBothWays& out) {
+[[gnu::target("avx2")]] void scanInt16Avx2(const PackedDescriptors& a, int rows_a, const PackedDescriptors& b,
+                                           int rows_b, TwoNearestBothWays& out) {
   constexpr int kA = 2;
   const int blocks = a.stride / 16;
   for (int i0 = 0; i0 < rows_a; i0 += kA) {
@@ -205,8 +174,9 @@ inline __mmask16 tileMask(int rows, int cols) {
 // about it (GCC bug 105593, fixed in 13): not this code's values.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-[[gnu::target("avx2,avx512f,avx512bw")]] void scanInt16Avx512(const Int16Rows& a, int rows_a, const Int16Rows& b,
-                                                              int rows_b, TwoNearestBothWays& out) {
+[[gnu::target("avx2,avx512f,avx512bw")]] void scanInt16Avx512(const PackedDescriptors& a, int rows_a,
+                                                              const PackedDescriptors& b, int rows_b,
+                                                              TwoNearestBothWays& out) {
   const int blocks = a.stride / kIntBlock;
   const __m512i kRowLanes = _mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
   // Each row's current second-nearest distance, padded to whole tiles.
@@ -239,7 +209,8 @@ inline __mmask16 tileMask(int rows, int cols) {
       const __m512 d = _mm512_cvtepi32_ps(
           _mm512_sub_epi32(_mm512_add_epi32(norm_a, norm_b), _mm512_slli_epi32(_mm512_load_si512(dots), 1)));
       // Most pairs are farther than both rows' second nearest so far: offer only the others.
-      const __m512 second_a = _mm512_permutexvar_ps(kRowLanes, _mm512_castps128_ps512(_mm_loadu_ps(&second_nearest_a[i0])));
+      const __m512 second_a =
+          _mm512_permutexvar_ps(kRowLanes, _mm512_castps128_ps512(_mm_loadu_ps(&second_nearest_a[i0])));
       const __m512 second_b = _mm512_broadcast_f32x4(_mm_loadu_ps(&second_nearest_b[j0]));
       __mmask16 closer = (_mm512_cmp_ps_mask(d, second_a, _CMP_LT_OQ) | _mm512_cmp_ps_mask(d, second_b, _CMP_LT_OQ)) &
                          tileMask(rows_a - i0, rows_b - j0);
@@ -260,37 +231,45 @@ inline __mmask16 tileMask(int rows, int cols) {
 
 #pragma GCC diagnostic pop
 
-// The int16 scan for this CPU; false (nothing done) without AVX2 or for rows that are
-// not byte-valued.
-bool scanBytes(const cv::Mat& a, const cv::Mat& b, TwoNearestBothWays& out) {
-  static const bool avx2 = __builtin_cpu_supports("avx2");
+bool haveAvx2() {
+  static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("popcnt");
+  return avx2;
+}
+
+// The int16 scan for this CPU; false (nothing done) for rows that do not pack.
+bool scanBytes(const cv::Mat& a, const cv::Mat& b, const PackedDescriptors* packed_a,
+               const PackedDescriptors* packed_b, TwoNearestBothWays& out) {
   static const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw");
-  if (!avx2 || a.type() != CV_32FC1) return false;
-  const std::optional<Int16Rows> ia = toInt16(a);
-  if (!ia) return false;
-  const std::optional<Int16Rows> ib = toInt16(b);
-  if (!ib) return false;
+  PackedDescriptors own_a, own_b;
+  if (!packed_a) packed_a = &(own_a = packDescriptors(a));
+  if (!packed_a->valid) return false;
+  if (!packed_b) packed_b = &(own_b = packDescriptors(b));
+  if (!packed_b->valid) return false;
+  require(packed_a->rows == a.rows && packed_b->rows == b.rows,
+          "descriptor matching: packed rows {} and {} for {} and {} descriptors: expected the same", packed_a->rows,
+          packed_b->rows, a.rows, b.rows);
   if (avx512)
-    scanInt16Avx512(*ia, a.rows, *ib, b.rows, out);
+    scanInt16Avx512(*packed_a, a.rows, *packed_b, b.rows, out);
   else
-    scanInt16Avx2(*ia, a.rows, *ib, b.rows, out);
+    scanInt16Avx2(*packed_a, a.rows, *packed_b, b.rows, out);
   return true;
 }
 #endif
 
 // The scan for this CPU, then distances as reported (L2 from squared L2).
 template <class Distance>
-void nearestBothWays(const cv::Mat& a, const cv::Mat& b, TwoNearestBothWays& out) {
+void nearestBothWays(const cv::Mat& a, const cv::Mat& b, const PackedDescriptors* packed_a,
+                     const PackedDescriptors* packed_b, TwoNearestBothWays& out) {
 #if TANGO_HAVE_X86_DISPATCH
-  static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("popcnt");
   // SIFT's byte-valued rows take the int16 scan; the rest the one for their type.
-  if (std::is_same_v<Distance, SquaredL2> && scanBytes(a, b, out)) {
-  } else if (avx2) {
+  if (std::is_same_v<Distance, SquaredL2> && scanBytes(a, b, packed_a, packed_b, out)) {
+  } else if (haveAvx2()) {
     scanAvx2<Distance>(a, b, out);
   } else {
     scan<Distance>(a, b, out);
   }
 #else
+  (void)packed_a, (void)packed_b;
   scan<Distance>(a, b, out);
 #endif
   for (auto* side : {&out.forward, &out.backward})
@@ -302,7 +281,34 @@ void nearestBothWays(const cv::Mat& a, const cv::Mat& b, TwoNearestBothWays& out
 
 }  // namespace
 
-TwoNearestBothWays twoNearestBothWays(const cv::Mat& a, const cv::Mat& b) {
+PackedDescriptors packDescriptors(const cv::Mat& m) {
+  PackedDescriptors out;
+#if TANGO_HAVE_X86_DISPATCH
+  if (m.type() != CV_32FC1 || !haveAvx2()) return out;
+  out.rows = m.rows;
+  out.stride = (m.cols + kIntBlock - 1) / kIntBlock * kIntBlock;
+  const int rows = (m.rows + kIntTile - 1) / kIntTile * kIntTile;
+  out.data.assign(static_cast<std::size_t>(rows) * out.stride, 0);
+  out.norms.assign(static_cast<std::size_t>(rows), 0);
+  for (int r = 0; r < m.rows; ++r) {
+    const float* src = m.ptr<float>(r);
+    std::int16_t* dst = out.data.data() + static_cast<std::size_t>(r) * out.stride;
+    std::int32_t norm = 0;
+    for (int c = 0; c < m.cols; ++c) {
+      if (!(src[c] >= 0.f && src[c] <= 255.f)) return {};  // NaN too
+      dst[c] = static_cast<std::int16_t>(src[c]);
+      if (static_cast<float>(dst[c]) != src[c]) return {};
+      norm += dst[c] * dst[c];
+    }
+    out.norms[r] = norm;
+  }
+  out.valid = true;
+#endif
+  return out;
+}
+
+TwoNearestBothWays twoNearestBothWays(const cv::Mat& a, const cv::Mat& b, const PackedDescriptors* packed_a,
+                                      const PackedDescriptors* packed_b) {
   require(a.type() == b.type() && (a.type() == CV_32FC1 || a.type() == CV_8UC1),
           "descriptor matching: descriptor types {} and {}: expected both CV_32FC1 (L2) or both CV_8UC1 (Hamming)",
           a.type(), b.type());
@@ -313,9 +319,9 @@ TwoNearestBothWays twoNearestBothWays(const cv::Mat& a, const cv::Mat& b) {
   out.backward.resize(static_cast<std::size_t>(b.rows));
   if (a.empty() || b.empty()) return out;
   if (a.type() == CV_32FC1)
-    nearestBothWays<SquaredL2>(a, b, out);
+    nearestBothWays<SquaredL2>(a, b, packed_a, packed_b, out);
   else
-    nearestBothWays<Hamming>(a, b, out);
+    nearestBothWays<Hamming>(a, b, nullptr, nullptr, out);
   return out;
 }
 

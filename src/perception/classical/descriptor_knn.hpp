@@ -4,6 +4,7 @@
 // return, with half the distance computations, tiled for the cache and with an
 // AVX2/POPCNT version chosen at run time. L2 for CV_32F rows (SIFT), Hamming for CV_8U
 // rows (ORB). Ties keep the lower index, as BFMatcher does.
+#include <cstdint>
 #include <limits>
 #include <opencv2/core.hpp>
 #include <vector>
@@ -23,7 +24,24 @@ struct TwoNearestBothWays {
   std::vector<TwoNearest> backward;  // per row of b: nearest rows of a
 };
 
+// Byte-valued float rows (OpenCV's SIFT saturates its descriptors to 0..255) as int16 with
+// their squared norms, for an exact integer scan (twice the float scan's products per
+// instruction, the same distances). Pack a frame's rows once when it is matched with
+// several frames (the map side of localisation).
+struct PackedDescriptors {
+  bool valid = false;               // false: the rows are not byte-valued, or no AVX2 (float scan)
+  int rows = 0;                     // descriptors packed
+  int stride = 0;                   // int16 per row, zero-padded to whole SIMD blocks
+  std::vector<std::int16_t> data;   // rows padded to whole tiles with zero rows
+  std::vector<std::int32_t> norms;  // squared norm per (padded) row
+  const std::int16_t* row(int r) const { return data.data() + static_cast<std::size_t>(r) * stride; }
+};
+PackedDescriptors packDescriptors(const cv::Mat& rows);
+
 // tango::Error unless a and b are both CV_32FC1 or both CV_8UC1 with the same columns.
-TwoNearestBothWays twoNearestBothWays(const cv::Mat& a, const cv::Mat& b);
+// `packed_a` / `packed_b`: packDescriptors of a / b when the caller has them (else packed
+// here when they pack); tango::Error if their row counts differ from a's / b's.
+TwoNearestBothWays twoNearestBothWays(const cv::Mat& a, const cv::Mat& b, const PackedDescriptors* packed_a = nullptr,
+                                      const PackedDescriptors* packed_b = nullptr);
 
 }  // namespace tango::perception

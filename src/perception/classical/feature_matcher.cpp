@@ -89,6 +89,7 @@ KeypointFeatures extractKeypoints(const cv::Mat& rgb, const FeatureMatcherConfig
     f.keypoints = std::move(kps);
     f.descriptors = desc;
   }
+  f.packed = packDescriptors(f.descriptors);
   return f;
 }
 
@@ -102,7 +103,9 @@ std::vector<PixelMatch> matchKeypoints(const KeypointFeatures& source, const Key
   if (static_cast<int>(source.keypoints.size()) < config.min_inliers ||
       static_cast<int>(target.keypoints.size()) < config.min_inliers)
     return {};
-  const TwoNearestBothWays nn = twoNearestBothWays(source.descriptors, target.descriptors);
+  const auto packed = [](const KeypointFeatures& k) { return k.packed.valid ? &k.packed : nullptr; };
+  const TwoNearestBothWays nn =
+      twoNearestBothWays(source.descriptors, target.descriptors, packed(source), packed(target));
   std::vector<cv::Point2f> ps, pt;
   for (std::size_t i = 0; i < nn.forward.size(); ++i) {
     const TwoNearest& f = nn.forward[i];

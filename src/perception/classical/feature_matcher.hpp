@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "perception/classical/classical_config.hpp"
+#include "perception/classical/descriptor_knn.hpp"
 #include "perception/segment_matcher.hpp"
 
 namespace tango::perception {
@@ -21,6 +22,7 @@ class KeypointFeatures final : public FrameFeatures {
   int width = 0, height = 0;         // image size
   std::vector<cv::KeyPoint> keypoints;
   cv::Mat descriptors;               // one row per keypoint (CV_32F for SIFT, CV_8U for ORB)
+  PackedDescriptors packed;          // packDescriptors(descriptors) (SIFT): packed once, matched many times
   const cv::Mat* localDescriptors() const override { return &descriptors; }
 };
 
