@@ -154,30 +154,46 @@ void BM_GtMetricStep(benchmark::State& state) {
 }
 BENCHMARK(BM_GtMetricStep)->Unit(benchmark::kMillisecond)->Iterations(400);
 
+// The classical map of the fixture's teach run, its goal, and the robot-side components
+// as the episode runner called them before the Navigator.
+struct ClassicalSetup {
+  perception::PerceptionConfig classical = perception::perceptionPreset("classical");
+  std::shared_ptr<const nav::NavMap> map;
+  int goal_image = 0, goal_node = 0;
+  nav::NavigatorConfig config;
+  std::unique_ptr<perception::Segmenter> segmenter;
+  std::unique_ptr<perception::DepthSource> depth;
+  std::unique_ptr<perception::Traversability> traversability;
+  std::unique_ptr<control::TangoController> controller;
+  ClassicalSetup() {
+    const Fixture& f = fixture();
+    const CameraConfig& camera = f.episode.robot_camera;
+    const perception::PerceptionContext teach_ctx{f.episode.teach_camera, &f.world->categories};
+    const perception::PerceptionContext robot_ctx{camera, &f.world->categories};
+    auto matcher = perception::makeSegmentMatcher(classical, teach_ctx);
+    topomap::MapMetadata meta;
+    meta.camera = f.episode.teach_camera;
+    meta.perception = classical;
+    const auto teach_segmenter = perception::makeSegmenter(classical, teach_ctx);
+    map = std::make_shared<const nav::NavMap>(topomap::buildMap(f.teach, *teach_segmenter, *matcher, {}, meta),
+                                              std::move(matcher));
+    const cv::Mat goal_mask = f.teach.back().instances == static_cast<int>(f.episode.goal_instance_id);
+    goal_image = map->map().imageCount() - 1;
+    goal_node = topomap::selectGoalNode(map->map(), goal_image, goal_mask)->node;
+    config = navigatorConfig(nav::GoalSourceKind::kTopological, classical);
+    segmenter = perception::makeSegmenter(classical, robot_ctx);
+    depth = perception::makeDepthSource(classical, robot_ctx);
+    traversability = perception::makeTraversability(classical, robot_ctx);
+    control::TangoControllerConfig tango = config.tango;
+    tango.bev.camera_height_m = camera.height_m;
+    controller = std::make_unique<control::TangoController>(tango, control::controllerIntrinsics(camera, false));
+  }
+};
+
 void BM_ClassicalNoGtStep(benchmark::State& state) {
   const Fixture& f = fixture();
-  const CameraConfig& camera = f.episode.robot_camera;
-  const perception::PerceptionConfig classical = perception::perceptionPreset("classical");
-  const perception::PerceptionContext teach_ctx{f.episode.teach_camera, &f.world->categories};
-  const perception::PerceptionContext robot_ctx{camera, &f.world->categories};
-  auto matcher = perception::makeSegmentMatcher(classical, teach_ctx);
-  topomap::MapMetadata meta;
-  meta.camera = f.episode.teach_camera;
-  meta.perception = classical;
-  const auto teach_segmenter = perception::makeSegmenter(classical, teach_ctx);
-  const auto map = std::make_shared<const nav::NavMap>(
-      topomap::buildMap(f.teach, *teach_segmenter, *matcher, {}, meta), std::move(matcher));
-  const cv::Mat goal_mask = f.teach.back().instances == static_cast<int>(f.episode.goal_instance_id);
-  const int goal_image = map->map().imageCount() - 1;
-  const int goal_node = topomap::selectGoalNode(map->map(), goal_image, goal_mask)->node;
-  const nav::NavigatorConfig config = navigatorConfig(nav::GoalSourceKind::kTopological, classical);
-  // The components, as the episode runner called them before the Navigator.
-  const auto segmenter = perception::makeSegmenter(classical, robot_ctx);
-  const auto depth = perception::makeDepthSource(classical, robot_ctx);
-  const auto traversability = perception::makeTraversability(classical, robot_ctx);
-  control::TangoControllerConfig tango = config.tango;
-  tango.bev.camera_height_m = camera.height_m;
-  auto controller = std::make_unique<control::TangoController>(tango, control::controllerIntrinsics(camera, false));
+  ClassicalSetup c;
+  const auto& [classical, map, goal_image, goal_node, config, segmenter, depth, traversability, controller] = c;
   const auto makeSource = [&] {
     return std::make_unique<topomap::TopologicalGoalSource>(map->map(), map->matcher(), goal_node, config.topological,
                                                             0, &map->localization());
@@ -215,30 +231,11 @@ BENCHMARK(BM_ClassicalNoGtStep)->Unit(benchmark::kMillisecond)->Iterations(120);
 // CPU time (on a shared machine wall time also counts the other jobs' turns).
 void BM_ClassicalNoGtParts(benchmark::State& state) {
   const Fixture& f = fixture();
-  const CameraConfig& camera = f.episode.robot_camera;
-  const perception::PerceptionConfig classical = perception::perceptionPreset("classical");
-  const perception::PerceptionContext teach_ctx{f.episode.teach_camera, &f.world->categories};
-  const perception::PerceptionContext robot_ctx{camera, &f.world->categories};
-  auto map_matcher = perception::makeSegmentMatcher(classical, teach_ctx);
-  topomap::MapMetadata meta;
-  meta.camera = f.episode.teach_camera;
-  meta.perception = classical;
-  const auto teach_segmenter = perception::makeSegmenter(classical, teach_ctx);
-  const auto map = std::make_shared<const nav::NavMap>(
-      topomap::buildMap(f.teach, *teach_segmenter, *map_matcher, {}, meta), std::move(map_matcher));
-  const cv::Mat goal_mask = f.teach.back().instances == static_cast<int>(f.episode.goal_instance_id);
-  const int goal_image = map->map().imageCount() - 1;
-  const int goal_node = topomap::selectGoalNode(map->map(), goal_image, goal_mask)->node;
-  const nav::NavigatorConfig config = navigatorConfig(nav::GoalSourceKind::kTopological, classical);
+  ClassicalSetup c;
+  const auto& [classical, map, goal_image, goal_node, config, segmenter, depth, traversability, controller] = c;
   const bool use_goal_nbrs = config.topological.planner.use_goal_nbrs;
   const topomap::GlobalPlanner planner(map->map().graph,
                                        topomap::goalTargets(map->map().graph, goal_node, use_goal_nbrs));
-  const auto segmenter = perception::makeSegmenter(classical, robot_ctx);
-  const auto depth = perception::makeDepthSource(classical, robot_ctx);
-  const auto traversability = perception::makeTraversability(classical, robot_ctx);
-  control::TangoControllerConfig tango = config.tango;
-  tango.bev.camera_height_m = camera.height_m;
-  auto controller = std::make_unique<control::TangoController>(tango, control::controllerIntrinsics(camera, false));
   const auto makeLocalizer = [&] {
     const topomap::MapLocalizationData& data = map->localization();
     return std::make_unique<topomap::Localizer>(map->map(), map->matcher(), data.features, goal_image,
