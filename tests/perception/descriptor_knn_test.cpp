@@ -94,6 +94,19 @@ TEST(DescriptorKnn, PackedRowsGiveTheSameNeighbours) {
   expectLikeBruteForce(b, a, nn.backward);
 }
 
+// Every scan this CPU has (the fastest is what kAuto took above) on SIFT-like rows whose
+// sizes are and are not whole tiles: brute force's neighbours.
+TEST(DescriptorKnn, EachScanEqualsBruteForce) {
+  for (const KnnScan scan : {KnnScan::kFloat, KnnScan::kInt16Avx2, KnnScan::kAuto}) {
+    const cv::Mat a = randomDescriptors(97, 128, CV_32FC1, 20);
+    const cv::Mat b = randomDescriptors(130, 128, CV_32FC1, 21);
+    const TwoNearestBothWays nn = twoNearestBothWays(a, b, nullptr, nullptr, scan);
+    SCOPED_TRACE(static_cast<int>(scan));
+    expectLikeBruteForce(a, b, nn.forward);
+    expectLikeBruteForce(b, a, nn.backward);
+  }
+}
+
 TEST(DescriptorKnn, OnlyByteValuedFloatRowsPack) {
   EXPECT_FALSE(packDescriptors(randomDescriptors(4, 32, CV_8UC1, 14)).valid);             // Hamming rows
   EXPECT_FALSE(packDescriptors(randomDescriptors(4, 128, CV_32FC1, 15) * 0.5).valid);     // halves

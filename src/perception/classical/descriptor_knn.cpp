@@ -238,8 +238,10 @@ bool haveAvx2() {
 
 // The int16 scan for this CPU; false (nothing done) for rows that do not pack.
 bool scanBytes(const cv::Mat& a, const cv::Mat& b, const PackedDescriptors* packed_a,
-               const PackedDescriptors* packed_b, TwoNearestBothWays& out) {
-  static const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw");
+               const PackedDescriptors* packed_b, KnnScan which, TwoNearestBothWays& out) {
+  static const bool have_avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw");
+  const bool avx512 = have_avx512 && which == KnnScan::kAuto;
+  if (which == KnnScan::kFloat) return false;
   PackedDescriptors own_a, own_b;
   if (!packed_a) packed_a = &(own_a = packDescriptors(a));
   if (!packed_a->valid) return false;
@@ -259,17 +261,17 @@ bool scanBytes(const cv::Mat& a, const cv::Mat& b, const PackedDescriptors* pack
 // The scan for this CPU, then distances as reported (L2 from squared L2).
 template <class Distance>
 void nearestBothWays(const cv::Mat& a, const cv::Mat& b, const PackedDescriptors* packed_a,
-                     const PackedDescriptors* packed_b, TwoNearestBothWays& out) {
+                     const PackedDescriptors* packed_b, KnnScan which, TwoNearestBothWays& out) {
 #if TANGO_HAVE_X86_DISPATCH
   // SIFT's byte-valued rows take the int16 scan; the rest the one for their type.
-  if (std::is_same_v<Distance, SquaredL2> && scanBytes(a, b, packed_a, packed_b, out)) {
+  if (std::is_same_v<Distance, SquaredL2> && scanBytes(a, b, packed_a, packed_b, which, out)) {
   } else if (haveAvx2()) {
     scanAvx2<Distance>(a, b, out);
   } else {
     scan<Distance>(a, b, out);
   }
 #else
-  (void)packed_a, (void)packed_b;
+  (void)packed_a, (void)packed_b, (void)which;
   scan<Distance>(a, b, out);
 #endif
   for (auto* side : {&out.forward, &out.backward})
@@ -308,7 +310,7 @@ PackedDescriptors packDescriptors(const cv::Mat& m) {
 }
 
 TwoNearestBothWays twoNearestBothWays(const cv::Mat& a, const cv::Mat& b, const PackedDescriptors* packed_a,
-                                      const PackedDescriptors* packed_b) {
+                                      const PackedDescriptors* packed_b, KnnScan which) {
   require(a.type() == b.type() && (a.type() == CV_32FC1 || a.type() == CV_8UC1),
           "descriptor matching: descriptor types {} and {}: expected both CV_32FC1 (L2) or both CV_8UC1 (Hamming)",
           a.type(), b.type());
@@ -319,9 +321,9 @@ TwoNearestBothWays twoNearestBothWays(const cv::Mat& a, const cv::Mat& b, const 
   out.backward.resize(static_cast<std::size_t>(b.rows));
   if (a.empty() || b.empty()) return out;
   if (a.type() == CV_32FC1)
-    nearestBothWays<SquaredL2>(a, b, packed_a, packed_b, out);
+    nearestBothWays<SquaredL2>(a, b, packed_a, packed_b, which, out);
   else
-    nearestBothWays<Hamming>(a, b, nullptr, nullptr, out);
+    nearestBothWays<Hamming>(a, b, nullptr, nullptr, which, out);
   return out;
 }
 

@@ -41,7 +41,10 @@ PackedDescriptors packDescriptors(const cv::Mat& rows);
 // tango::Error unless a and b are both CV_32FC1 or both CV_8UC1 with the same columns.
 // `packed_a` / `packed_b`: packDescriptors of a / b when the caller has them (else packed
 // here when they pack); tango::Error if their row counts differ from a's / b's.
+// `which` picks the implementation; kAuto, the fastest this CPU has, unless a test checks
+// another one (one this CPU lacks falls back to the next slower).
+enum class KnnScan { kAuto, kFloat, kInt16Avx2 };
 TwoNearestBothWays twoNearestBothWays(const cv::Mat& a, const cv::Mat& b, const PackedDescriptors* packed_a = nullptr,
-                                      const PackedDescriptors* packed_b = nullptr);
+                                      const PackedDescriptors* packed_b = nullptr, KnnScan which = KnnScan::kAuto);
 
 }  // namespace tango::perception
