@@ -138,7 +138,13 @@ void mergeSmall(RegionGraph& g, int n, int min_area, double min_thickness) {
 
 class GraphSegmenter final : public Segmenter {
  public:
-  explicit GraphSegmenter(const GraphSegmenterConfig& config) : config_(config) {}
+  explicit GraphSegmenter(const GraphSegmenterConfig& config) : config_(config) {
+    // OpenCV builds its RGB -> Lab tables on the first conversion and keeps them for the
+    // process. Built here, on the thread that makes the segmenter, rather than on a worker of
+    // a parallel map build, whose exit leaves them unreachable (LeakSanitizer reports them).
+    cv::Mat lab;
+    cv::cvtColor(cv::Mat(1, 1, CV_32FC3, cv::Scalar(0.5f, 0.5f, 0.5f)), lab, cv::COLOR_RGB2Lab);
+  }
   Segments segment(const Observation& obs) const override {
     validateObservation(obs, "classical segmenter");
     return graphSegment(obs.rgb, config_);
