@@ -75,6 +75,12 @@ std::vector<std::uint64_t> viewDigests(const Scene& scene, const RenderConfig& c
 // The digest of all views, as hex; on a mismatch, each view's digest to compare with a run
 // of the old renderer.
 void expectDigest(const std::vector<std::uint64_t>& views, std::uint64_t expected, const std::string& what) {
+#if defined(__clang__)
+  // The digests pin GCC's build (the one `make test` and users run); clang evaluates and
+  // contracts float expressions differently, so its images differ in the last bits. In clang
+  // builds (the sanitizer build) the views above are still rendered, for ASan and UBSan.
+  GTEST_SKIP() << what << ": digests are of GCC's build; " << views.size() << " views rendered";
+#endif
   Digest all;
   all.add(views.data(), views.size() * sizeof(std::uint64_t));
   std::string listing;
