@@ -44,7 +44,7 @@ void requireDatasetFromScenes(const std::string& dataset, const SceneOptions& o,
   for (const auto& s : index.scenes) made.insert(s.name);
   for (const auto& s : index.skipped_scenes) made.insert(s.name);
   require(wanted == made, "dataset '{}' was made from other scenes ({}): expected {}; use another output folder or "
-          "remove it", dataset, fmt::format("{}", fmt::join(made, ", ")), fmt::format("{}", fmt::join(wanted, ", ")));
+          "remove it", dataset, fmt::join(made, ", "), fmt::join(wanted, ", "));
 }
 
 sim::DatasetIndex makeDatasetFromScenes(const SceneOptions& o, sim::DatasetConfig config, const std::string& out,

@@ -7,16 +7,6 @@
 
 namespace tango::topomap {
 
-const char* localizeStatusName(LocalizeStatus status) {
-  switch (status) {
-    case LocalizeStatus::kLocalized: return "localized";
-    case LocalizeStatus::kRelocalized: return "relocalized";
-    case LocalizeStatus::kLost: return "lost";
-    case LocalizeStatus::kNoSegments: return "no-segments";
-  }
-  return "lost";
-}
-
 void LocalizerConfig::validate(const ConfigKey& key) const {
   require(loc_radius >= 1, "{} = {}: expected >= 1", key("loc_radius"), loc_radius);
   require(reloc_rad_add >= 0, "{} = {}: expected >= 0", key("reloc_rad_add"), reloc_rad_add);

@@ -33,9 +33,6 @@ enum class LocalizeStatus {
   kNoSegments,   // the query had no segments: previous estimate kept
 };
 
-// "localized", "relocalized", "lost", "no-segments" (trajectory CSVs, panels).
-const char* localizeStatusName(LocalizeStatus status);
-
 struct LocalizeResult {
   LocalizeStatus status = LocalizeStatus::kLost;
   int image = 0;                   // estimated teach image
