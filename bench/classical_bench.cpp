@@ -65,7 +65,7 @@ BENCHMARK(BM_Felzenszwalb)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
 FeatureMatcherConfig featureConfig(int64_t orb) {
   FeatureMatcherConfig c;
-  c.feature = orb ? "orb" : "sift";
+  c.feature = orb ? FeatureKind::kOrb : FeatureKind::kSift;
   return c;
 }
 

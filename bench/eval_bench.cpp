@@ -38,7 +38,8 @@ void runLoop(benchmark::State& state, const char* controller, const char* source
   EvalConfig config;
   config.success_distance_m = 1e-6;  // never succeed early: every iteration is kSteps steps
   EpisodeRunner runner(*f.world, f.episode, f.teach, config);
-  RunKey key{f.episode.id, controller, source, "hard", "teach", kSteps};
+  RunKey key{f.episode.id, parseEnum<nav::ControllerKind>(controller), parseEnum<nav::GoalSourceKind>(source),
+             sim::Difficulty::kHard, GoalKind::kTeach, kSteps};
   runner.run(key);  // builds the episode's map once (gt-topological, no-gt), outside the timing
   int steps = 0;
   for (auto _ : state) {

@@ -23,3 +23,9 @@ endif()
 if(TANGO_BUILD_FUZZERS)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
+# What a program linking these (static, instrumented) libraries must link with too: the
+# installed targets and tango.pc carry it (cmake/TangoStage.cmake, TangoInstall.cmake).
+set(TANGO_INSTRUMENT_LINK_FLAGS ${TANGO_SANITIZE_FLAGS})
+if(TANGO_BUILD_FUZZERS)
+  list(APPEND TANGO_INSTRUMENT_LINK_FLAGS -fsanitize=fuzzer-no-link)
+endif()

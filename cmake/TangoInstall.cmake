@@ -68,6 +68,7 @@ function(tango_install_package)
       list(APPEND libs -lDetour -lRecast)
     endif()
   endforeach()
+  list(APPEND libs ${TANGO_INSTRUMENT_LINK_FLAGS})
   list(JOIN requires " " TANGO_PC_REQUIRES)
   list(JOIN libs " " TANGO_PC_LIBS)
   file(RELATIVE_PATH TANGO_PC_PREFIX_FROM_PCFILEDIR ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pkgconfig

@@ -23,6 +23,10 @@ function(tango_add_stage name)
   target_include_directories(${target} ${scope} $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/tango> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_features(${target} ${scope} cxx_std_20)
+  foreach(flag ${TANGO_INSTRUMENT_LINK_FLAGS})  # sanitizer builds: their runtime, for installed users
+    string(REPLACE "," "$<COMMA>" flag "${flag}")
+    target_link_options(${target} INTERFACE $<INSTALL_INTERFACE:${flag}>)
+  endforeach()
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
   add_library(tango::${name} ALIAS ${target})
 

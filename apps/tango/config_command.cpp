@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "command_registry.hpp"
+#include "help_text.hpp"
 #include "control/controller_config.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
@@ -21,7 +22,7 @@ namespace {
 
 struct ConfigOptions {
   std::string tree = "eval";
-  std::string perception = "classical";
+  std::string perception = enumName(eval::EvalConfig{}.perception_preset);
   std::string config_file;
   std::vector<std::string> overrides;
 };
@@ -85,8 +86,10 @@ const CommandRegistrar kRegistrar("config", [](CLI::App& app) {
   group->require_subcommand(1);
   auto* cmd = group->add_subcommand("show", "print one settings tree, resolved, as YAML with a comment per key");
   cmd->add_option("tree", o->tree, "settings tree: " + treeNames(" | "))->capture_default_str();
-  cmd->add_option("--perception", o->perception, "perception preset the perception tree starts from")
-      ->capture_default_str();
+  cmd->add_option("--perception", o->perception,
+                  withChoices<perception::Backend>("perception preset the perception tree starts from"))
+      ->capture_default_str()
+      ->check(enumCheck<perception::Backend>());
   cmd->add_option("--config", o->config_file, "YAML file to apply (e.g. configs/tango.yaml)");
   cmd->add_option("--set", o->overrides, "override a setting: key=value");
   cmd->callback([o] { show(*o); });

@@ -52,9 +52,9 @@ void runDemo(const DemoOptions& o) {
   ProgressBar bar(static_cast<std::size_t>(dc.houses) * dc.episodes_per_house, "dataset");
   sim::makeDataset(dataset, dc, [&] { bar.tick(); });
   eval::EvalConfig config = eval::loadEvalConfig("", {});
-  config.controllers = {"robohop", "tango"};
-  config.goal_sources = {"gt-metric"};
-  config.difficulties = {"easy", "hard"};
+  config.controllers = {nav::ControllerKind::kRoboHop, nav::ControllerKind::kTango};
+  config.goal_sources = {nav::GoalSourceKind::kGtMetric};
+  config.difficulties = {sim::Difficulty::kEasy, sim::Difficulty::kHard};
   config.record_episodes = 1;
   config.threads = o.threads;
   std::printf("[2/2] running robohop and tango (gt-metric goals) on easy and hard starts\n");

@@ -46,10 +46,10 @@ void runEval(const EvalOptions& o) {
   if (o.start_image) overrides.push_back("start_image=" + *o.start_image);
   overrides.insert(overrides.end(), o.overrides.begin(), o.overrides.end());
   eval::EvalConfig config = eval::loadEvalConfig(o.config_file, overrides);
-  if (!o.controllers.empty()) config.controllers = o.controllers;
-  if (!o.goal_sources.empty()) config.goal_sources = o.goal_sources;
-  if (!o.difficulties.empty()) config.difficulties = o.difficulties;
-  if (!o.goals.empty()) config.goals = o.goals;
+  if (!o.controllers.empty()) config.controllers = parseEnums<nav::ControllerKind>(o.controllers);
+  if (!o.goal_sources.empty()) config.goal_sources = parseEnums<nav::GoalSourceKind>(o.goal_sources);
+  if (!o.difficulties.empty()) config.difficulties = parseEnums<sim::Difficulty>(o.difficulties);
+  if (!o.goals.empty()) config.goals = parseEnums<eval::GoalKind>(o.goals);
   if (o.max_steps) config.max_steps = *o.max_steps;
   if (o.threads) config.threads = *o.threads;
   if (o.record) {
@@ -108,19 +108,20 @@ const CommandRegistrar kRegistrar("eval", [](CLI::App& app) {
   eval->add_option("--episodes-per-house", o->episodes_per_house,
                    withDefault("with --generate", sim::DatasetConfig{}.episodes_per_house));
   eval->add_option("--seed", o->seed, withDefault("with --generate: dataset seed", sim::DatasetConfig{}.seed));
-  eval->add_option("--controllers", o->controllers, enumNames(nav::ControllerKind{}).list(","))->delimiter(',');
-  eval->add_option("--goal-source", o->goal_sources, enumNames(nav::GoalSourceKind{}).list(",", true))
-      ->delimiter(',');
-  eval->add_option("--difficulty", o->difficulties, "easy,hard,full")->delimiter(',');
-  eval->add_option("--goals", o->goals, "teach,alt")->delimiter(',');
-  eval->add_option("--max-steps", o->max_steps, withDefault("step budget", eval::EvalConfig{}.max_steps));
+  const eval::EvalConfig defaults;
+  addEnumListOption<nav::ControllerKind>(eval, "--controllers", o->controllers, "controllers");
+  addEnumListOption<nav::GoalSourceKind>(eval, "--goal-source", o->goal_sources, "goal sources");
+  addEnumListOption<sim::Difficulty>(eval, "--difficulty", o->difficulties, "start difficulties");
+  addEnumListOption<eval::GoalKind>(eval, "--goals", o->goals, "goal kinds");
+  eval->add_option("--max-steps", o->max_steps, withDefault("step budget", defaults.max_steps));
   eval->add_option("--success-distance", o->success_distance,
-                   withDefault("success radius, metres", eval::EvalConfig{}.success_distance_m));
+                   withDefault("success radius, metres", defaults.success_distance_m));
   eval->add_option("--perception", o->perception,
-                   withDefault("no-gt perception: gt | classical | dnn", eval::EvalConfig{}.perception_preset));
+                   withDefault(withChoices<perception::Backend>("no-gt perception preset"), defaults.perception_preset))
+      ->check(enumCheck<perception::Backend>());
   eval->add_option("--start-image", o->start_image,
-                   withDefault("no-gt start teach image: " + enumNames(eval::StartImage{}).list(" | "),
-                               enumName(eval::EvalConfig{}.start_image)));
+                   withDefault(withChoices<eval::StartImage>("no-gt start teach image"), defaults.start_image))
+      ->check(enumCheck<eval::StartImage>());
   eval->add_option("--threads", o->threads, "worker threads (0 = all cores)");
   eval->add_option("--episodes", o->episode_list, "run only these episodes: ID,ID,... or @FILE (one id a line)");
   eval->add_option("--shard", o->shard, "run shard I of N (0 <= I < N; whole scenes; its own --out folder)");

@@ -54,7 +54,10 @@ void runBuild(const BuildArgs& a) {
   const topomap::TeachRun run = loadRun(a);
   // Simulator episodes default to gt perception, one's own images to the weight-free back-ends.
   topomap::MapSettings settings =
-      topomap::loadMapSettings(a.perception.value_or(a.images.empty() ? "gt" : "classical"), a.config_file, a.overrides);
+      topomap::loadMapSettings(a.perception ? parseEnum<perception::Backend>(*a.perception)
+                               : a.images.empty() ? perception::Backend::kGt
+                                                  : perception::Backend::kClassical,
+                               a.config_file, a.overrides);
   if (a.window) settings.map.window = *a.window;
   settings.validate();
   ProgressBar bar(2 * run.frames.size(), "map build", !a.quiet);
@@ -94,8 +97,10 @@ CommandRegistrar reg("map", [](CLI::App& app) {
                 withDefault("with --images: horizontal field of view, degrees", CameraConfig{}.hfov_deg));
   b->add_option("--out", build->out, "map folder to write")->required();
   b->add_option("--perception", build->perception,
-                "perception preset: gt | classical | dnn (default gt for --episode, classical for --images)")
-      ->check(CLI::IsMember({"gt", "classical", "dnn"}));
+                fmt::format("{} (default {} for --episode, {} for --images)",
+                            withChoices<perception::Backend>("perception preset"), enumName(perception::Backend::kGt),
+                            enumName(perception::Backend::kClassical)))
+      ->check(enumCheck<perception::Backend>());
   b->add_option("--config", build->config_file, "YAML with perception: and map: settings");
   b->add_option("--set", build->overrides, "override a setting: key=value (e.g. map.window=4)");
   b->add_option("--window", build->window, "match each image with the next N images");

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "command_registry.hpp"
+#include "help_text.hpp"
 #include "core/error.hpp"
 #include "core/frame_folder.hpp"
 #include "core/progress.hpp"
@@ -78,10 +79,12 @@ const CommandRegistrar kRegistrar("navigate", [](CLI::App& app) {
   nav->add_option("--camera-height", o->camera_height_m, "camera height above the floor, metres (default: the map's)");
   nav->add_option("--start-image", o->start_image, "teach image the run starts near (default: unknown, search all)");
   nav->add_option("--rate", o->rate_hz, "frame rate, Hz: frame i is at i / rate s (default: tango.time_delta_s apart)");
-  nav->add_option("--controller", o->controller, enumNames(nav::ControllerKind{}).list(" | "))
-      ->check(CLI::IsMember(enumNames(nav::ControllerKind{}).names()));
-  nav->add_option("--perception", o->perception, "live-frame back-ends: gt | classical | dnn (default: the map's)")
-      ->check(CLI::IsMember({"gt", "classical", "dnn"}));
+  nav->add_option("--controller", o->controller,
+                  withDefault(withChoices<nav::ControllerKind>("local controller"), nav::NavigatorConfig{}.controller))
+      ->check(enumCheck<nav::ControllerKind>());
+  nav->add_option("--perception", o->perception,
+                  withChoices<perception::Backend>("live-frame back-ends preset") + " (default: the map's)")
+      ->check(enumCheck<perception::Backend>());
   nav->add_option("--config", o->config_file, "YAML navigator settings (tango.yaml-style keys: tango:, robohop:, ...)");
   nav->add_option("--set", o->overrides, "override a setting: key=value (e.g. arrive_distance_m=0.8)");
   nav->add_flag("--panels", o->panels, "write a step panel per frame to OUT/panels/");

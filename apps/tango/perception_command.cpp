@@ -17,15 +17,17 @@ namespace tango::app {
 namespace {
 
 struct CheckArgs {
-  std::string dataset, config_file, perception = "classical";
-  std::string start_image = enumName(eval::EvalConfig{}.start_image);
+  std::string dataset, config_file;
+  std::optional<std::string> perception, start_image;  // default: the config's
   std::vector<std::string> overrides;
   eval::PerceptionCheckOptions options;
   bool json = false, quiet = false;
 };
 
 void runCheck(const CheckArgs& a) {
-  std::vector<std::string> overrides{"perception_preset=" + a.perception, "start_image=" + a.start_image};
+  std::vector<std::string> overrides;
+  if (a.perception) overrides.push_back("perception_preset=" + *a.perception);
+  if (a.start_image) overrides.push_back("start_image=" + *a.start_image);
   overrides.insert(overrides.end(), a.overrides.begin(), a.overrides.end());
   const eval::EvalConfig config = eval::loadEvalConfig(a.config_file, overrides);
   a.options.validate();
@@ -50,9 +52,10 @@ const CommandRegistrar kRegistrar("perception", [](CLI::App& app) {
       "check", "segment association precision/recall, traversability IoU, localisation accuracy, latencies");
   c->add_option("--dataset", a->dataset, "dataset folder (tango dataset make)")->required();
   c->add_option("--episodes", a->options.episodes, "first N episodes (default all)")->check(CLI::NonNegativeNumber);
+  const eval::EvalConfig defaults;
   c->add_option("--perception", a->perception,
-                withDefault("perception preset: gt | classical | dnn", CheckArgs{}.perception))
-      ->check(CLI::IsMember({"gt", "classical", "dnn"}));
+                withDefault(withChoices<perception::Backend>("perception preset"), defaults.perception_preset))
+      ->check(enumCheck<perception::Backend>());
   c->add_option("--robot-stride", a->options.robot_stride,
                 withDefault("robot views at every n-th teach pose", eval::PerceptionCheckOptions{}.robot_stride))
       ->check(CLI::PositiveNumber);
@@ -65,8 +68,9 @@ const CommandRegistrar kRegistrar("perception", [](CLI::App& app) {
                              eval::PerceptionCheckOptions{}.localization_tolerance))
       ->check(CLI::NonNegativeNumber);
   c->add_option("--start-image", a->start_image,
-                withDefault("localiser start: " + enumNames(eval::StartImage{}).list(" | ") + " (known: image 0)",
-                            enumName(eval::EvalConfig{}.start_image)));
+                withDefault(withChoices<eval::StartImage>("localiser start") + " (known: image 0)",
+                            defaults.start_image))
+      ->check(enumCheck<eval::StartImage>());
   c->add_option("--config", a->config_file, "YAML config (e.g. configs/tango.yaml)");
   c->add_option("--set", a->overrides, "override a setting: key=value (e.g. perception.classical.matcher.ratio=0.7)");
   c->add_flag("--json", a->json, "print JSON instead of the table");

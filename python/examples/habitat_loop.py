@@ -18,7 +18,7 @@ import tango
 def make_navigator(map_dir, goal, hfov_deg, width, height, camera_height_m, controller="tango"):
     """A Navigator on the map built from your teach run, for a habitat camera."""
     nav_map = tango.NavMap.load(map_dir)
-    config = tango.NavigatorConfig(controller=controller, goal_source="topological")
+    config = tango.NavigatorConfig(controller=controller, goal_source="no-gt")
     config.perception = nav_map.map.meta.perception  # the back-ends the map was built with
     config.camera = tango.CameraConfig(hfov_deg=hfov_deg, width=width, height=height, height_m=camera_height_m)
     return tango.Navigator(config, nav_map, goal)

@@ -47,7 +47,7 @@ def main():
     goal = tango.NavGoal.image_mask(goal_image, teach[goal_image].instances == episode.goal_instance_id)
 
     # The Navigator sees the robot camera; gt back-ends need the scene's categories.
-    config = tango.NavigatorConfig(controller="tango", goal_source="topological")
+    config = tango.NavigatorConfig(controller="tango", goal_source="no-gt")
     config.camera, config.perception = episode.robot_camera, backends
     start = episode.start(sim.parse_difficulty(args.difficulty))
     navigator = tango.Navigator(config, tango.NavMap(tmap), goal, categories=scene, start_image=start.index)

@@ -32,6 +32,14 @@ struct Runner {
 
 py::object jsonToPython(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
+// An enum member of C as a str property (its name; setting parses through the one table).
+template <class C, class E>
+void nameProperty(py::class_<C>& cls, const char* name, E C::*member) {
+  cls.def_property(
+      name, [member](const C& self) { return enumName(self.*member); },
+      [member](C& self, const std::string& value) { self.*member = parseEnum<E>(value); });
+}
+
 }  // namespace
 
 namespace {
@@ -97,21 +105,24 @@ void bindEval(py::module_& parent) {
       .value("SUCCESS", Outcome::kSuccess)
       .value("EXCEEDED_STEPS", Outcome::kExceededSteps)
       .value("ERROR", Outcome::kError);
-  py::class_<RunKey>(m, "RunKey", "One run: episode x controller x goal source x difficulty x goal kind.")
-      .def(py::init([](std::string episode_id, std::string controller, std::string goal_source, std::string difficulty,
-                       std::string goals, int max_steps) {
-             return RunKey{std::move(episode_id), std::move(controller), std::move(goal_source), std::move(difficulty),
-                           std::move(goals), max_steps};
+  // RunKey's modes are their names, as in results.jsonl and the config classes.
+  py::class_<RunKey> run_key(m, "RunKey", "One run: episode x controller x goal source x difficulty x goal kind.");
+  run_key
+      .def(py::init([](std::string episode_id, const std::string& controller, const std::string& goal_source,
+                       const std::string& difficulty, const std::string& goals, int max_steps) {
+             return RunKey{std::move(episode_id), parseEnum<nav::ControllerKind>(controller),
+                           parseEnum<nav::GoalSourceKind>(goal_source), parseEnum<sim::Difficulty>(difficulty),
+                           parseEnum<GoalKind>(goals), max_steps};
            }),
            py::arg("episode_id"), py::arg("controller") = "tango", py::arg("goal_source") = "gt-metric",
            py::arg("difficulty") = "easy", py::arg("goals") = "teach", py::arg("max_steps") = 500)
       .def_readwrite("episode_id", &RunKey::episode_id)
-      .def_readwrite("controller", &RunKey::controller)
-      .def_readwrite("goal_source", &RunKey::goal_source)
-      .def_readwrite("difficulty", &RunKey::difficulty)
-      .def_readwrite("goals", &RunKey::goals)
       .def_readwrite("max_steps", &RunKey::max_steps)
       .def("__str__", &RunKey::str);
+  nameProperty(run_key, "controller", &RunKey::controller);
+  nameProperty(run_key, "goal_source", &RunKey::goal_source);
+  nameProperty(run_key, "difficulty", &RunKey::difficulty);
+  nameProperty(run_key, "goals", &RunKey::goals);
   py::class_<EpisodeResult>(m, "EpisodeResult", "The outcome and metrics of one run.")
       .def_readonly("key", &EpisodeResult::key)
       .def_readonly("outcome", &EpisodeResult::outcome)

@@ -72,7 +72,8 @@ void bindPerception(py::module_& parent) {
   bindConfig<GlobalDescriptorConfig>(m, "GlobalDescriptorConfig", "ONNX global image descriptor (place recognition).");
   bindConfig<DnnConfig>(m, "DnnConfig", "ONNX foundation-model back-ends (docs/models.md).");
   bindConfig<PerceptionConfig>(m, "PerceptionConfig", "Which back-end serves each perception component.");
-  m.def("perception_preset", &perceptionPreset, py::arg("name"), "The 'gt', 'classical' or 'dnn' preset.");
+  m.def("perception_preset", py::overload_cast<const std::string&>(&perceptionPreset), py::arg("name"),
+        ("The preset of that name: " + enumNames(tango::perception::Backend{}).list(", ") + ".").c_str());
 
   py::class_<Segment>(m, "Segment", "One image segment: a mask cropped to its box.")
       .def_property_readonly(

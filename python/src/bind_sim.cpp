@@ -216,7 +216,7 @@ void bindWorld(py::module_& m) {
       .def("apply", &Agent::apply, py::arg("command"), "A controller Command (yaw_rad > 0 turns right).");
 
   py::enum_<Difficulty>(m, "Difficulty").value("EASY", Difficulty::kEasy).value("HARD", Difficulty::kHard).value("FULL", Difficulty::kFull);
-  m.def("parse_difficulty", &parseDifficulty, py::arg("name"));
+  m.def("parse_difficulty", [](const std::string& name) { return parseEnum<Difficulty>(name); }, py::arg("name"));
   bindConfig<EpisodeConfig>(m, "EpisodeConfig", "Episode generation and the success rule.");
   py::enum_<SceneRef::Kind>(m, "SceneKind")
       .value("HOUSE", SceneRef::Kind::kHouse)

@@ -63,9 +63,13 @@ C configFromDict(const py::dict& d, const char* origin) {
 // (nested configs by reference into `self` when given, else copied).
 template <class T>
 py::object fieldToPython(T& field, py::handle self = py::handle()) {
-  if constexpr (std::is_enum_v<T>)
+  if constexpr (std::is_enum_v<T>) {
     return py::str(enumName(field));
-  else if (self)
+  } else if constexpr (IsEnumVector<T>::value) {
+    py::list names;
+    for (const auto v : field) names.append(py::str(enumName(v)));
+    return names;
+  } else if (self)
     return py::cast(field, py::return_value_policy::reference_internal, self);
   else
     return py::cast(field);
@@ -77,7 +81,7 @@ py::dict configToDict(C& config) {
   py::dict d;
   config.visit([&](const char* key, auto& field, const char*) {
     using T = std::decay_t<decltype(field)>;
-    if constexpr (std::is_enum_v<T> || std::is_constructible_v<FieldPtr, T*>) d[key] = fieldToPython(field);
+    if constexpr (kIsEnumField<T> || std::is_constructible_v<FieldPtr, T*>) d[key] = fieldToPython(field);
     else d[key] = configToDict(field);
   });
   return d;
@@ -104,7 +108,13 @@ py::class_<C> bindConfig(py::handle scope, const char* name, const char* doc) {
   std::vector<FieldInfo> infos;
   C defaults;
   defaults.visit([&](const char* key, auto& field, const char* field_doc) {
-    infos.push_back({key, field_doc, py::repr(fieldToPython(field)).template cast<std::string>()});
+    using T = std::decay_t<decltype(field)>;
+    std::string full_doc = field_doc;
+    if constexpr (kIsEnumField<T>) {  // the names, as YAML's comments list them
+      using E = typename EnumOf<T>::type;
+      full_doc += " [" + enumNames(E{}).list(" | ") + "]";
+    }
+    infos.push_back({key, full_doc, py::repr(fieldToPython(field)).template cast<std::string>()});
   });
   std::string class_doc = std::string(doc) + "\n\nFields (default):\n";
   for (const auto& f : infos) class_doc += "  " + f.key + " = " + f.default_repr + ": " + f.doc + "\n";
@@ -128,6 +138,17 @@ py::class_<C> bindConfig(py::handle scope, const char* name, const char* doc) {
               require(py::isinstance<py::str>(value), "'{}': expected a str, one of {}", key,
                       enumNames(T{}).list(", ", true));
               field = enumNames(T{}).parse(value.cast<std::string>());
+            } else if constexpr (IsEnumVector<T>::value) {
+              using E = typename T::value_type;
+              require(py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value),
+                      "'{}': expected a list of str, each one of {}", key, enumNames(E{}).list(", ", true));
+              T values;
+              for (const auto& item : py::reinterpret_borrow<py::sequence>(value)) {
+                require(py::isinstance<py::str>(item), "'{}': expected a list of str, each one of {}", key,
+                        enumNames(E{}).list(", ", true));
+                values.push_back(enumNames(E{}).parse(item.cast<std::string>()));
+              }
+              field = std::move(values);
             } else {
               try {
                 field = value.cast<T>();

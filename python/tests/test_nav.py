@@ -117,15 +117,15 @@ def test_velocity_from_timestamps_and_rep103_signs():
 
 
 def test_config_modes_are_names_through_one_table():
-    c = tango.NavigatorConfig(controller="robohop", goal_source="no-gt")
-    assert c.controller == "robohop" and c.goal_source == "topological"  # the alias reads back by its name
+    c = tango.NavigatorConfig(controller="robohop", goal_source="topological")
+    assert c.controller == "robohop" and c.goal_source == "no-gt"  # the alias reads back by its name
     assert tango.NavigatorConfig.from_dict(c.to_dict()) == c
     assert "controller: robohop" in c.to_yaml()
-    with pytest.raises(tango.Error, match="expected one of tango, tango-noswitch, robohop"):
+    with pytest.raises(tango.Error, match="expected one of robohop, tango-noswitch, tango"):
         c.controller = "pid"
-    with pytest.raises(tango.Error, match="expected one of tango, tango-noswitch, robohop"):
+    with pytest.raises(tango.Error, match="expected one of robohop, tango-noswitch, tango"):
         tango.NavigatorConfig(controller="pid")
-    assert nav.CONTROLLERS == ["tango", "tango-noswitch", "robohop"]
+    assert nav.CONTROLLERS == ["robohop", "tango-noswitch", "tango"]
     assert "no-gt" in nav.GOAL_SOURCES
     loaded = nav.load_navigator_config(overrides=["controller=tango-noswitch", "velocity.max_linear_m_s=0.3"])
     assert loaded.controller == "tango-noswitch" and loaded.velocity.max_linear_m_s == 0.3

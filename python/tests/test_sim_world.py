@@ -66,8 +66,8 @@ def test_episode_runner_reaches_the_goal(world):
     assert result.outcome in (tev.Outcome.SUCCESS, tev.Outcome.EXCEEDED_STEPS), result.error
     assert out["positions"].shape == (result.steps + 1, 3) and len(out["acting"]) == result.steps
     assert out["picture"].ndim == 3 and result.to_dict()["num_steps"] == result.steps
-    bad = runner.run(tev.RunKey(world.episode.id, "tango", "gt-metric", "medium"))["result"]
-    assert bad.outcome == tev.Outcome.ERROR and "medium" in bad.error
+    with pytest.raises(tango.Error, match="difficulty = 'medium': expected one of easy, hard, full"):
+        tev.RunKey(world.episode.id, "tango", "gt-metric", "medium")  # refused before any run
 
 
 def test_bad_sim_inputs_raise(world):
@@ -99,3 +99,22 @@ def test_bad_sim_inputs_raise(world):
         tango.Observation(np.zeros((4, 4, 3), np.uint8), depth=np.zeros((5, 4), np.float32))
     with pytest.raises(tango.Error):
         tev.EvalConfig(controllers=["nope"])
+
+
+def test_eval_mode_lists_are_names_through_one_table():
+    c = tev.EvalConfig(controllers=["tango"], goal_sources=["topological", "gt-metric"])
+    assert c.controllers == ["tango"] and c.goal_sources == ["no-gt", "gt-metric"]  # aliases read back by name
+    c.difficulties = ["hard", "full"]
+    assert c.difficulties == ["hard", "full"]
+    assert "difficulties: [hard, full]" in c.to_yaml()
+    assert tev.EvalConfig.from_dict(c.to_dict()) == c
+    with pytest.raises(tango.Error, match="expected one of easy, hard, full"):
+        c.difficulties = ["medium"]
+    with pytest.raises(tango.Error, match="expected a list"):
+        c.goals = "teach"
+    with pytest.raises(tango.Error, match="listed twice"):
+        tev.EvalConfig(controllers=["tango", "tango"])
+    key = tev.RunKey("e", controller="robohop", goal_source="topological")
+    assert key.controller == "robohop" and key.goal_source == "no-gt" and str(key) == "e|robohop|no-gt|easy|teach|500"
+    with pytest.raises(tango.Error, match="expected one of"):
+        key.goals = "elsewhere"

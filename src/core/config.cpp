@@ -52,9 +52,19 @@ void setFromYaml(const FieldPtr& ptr, const YAML::Node& node, const std::string&
           require(node.IsScalar(), "{}: '{}': expected a string", origin, key);
           *p = node.as<std::string>();
         } else if constexpr (std::is_same_v<T, EnumFieldRef>) {
-          require(node.IsScalar(), "{}: '{}': expected one of {}", origin, key, p->allowed);
-          const std::string name = node.as<std::string>();
-          require(p->set(name), "{}: '{}' = '{}': expected one of {}", origin, key, name, p->allowed);
+          std::vector<std::string> names;
+          if (p->is_list) {
+            require(node.IsSequence(), "{}: '{}': expected a list of names, each one of {}", origin, key, p->allowed);
+            for (const auto& item : node) {
+              require(item.IsScalar(), "{}: '{}': expected a list of names, each one of {}", origin, key, p->allowed);
+              names.push_back(item.as<std::string>());
+            }
+          } else {
+            require(node.IsScalar(), "{}: '{}': expected one of {}", origin, key, p->allowed);
+            names.push_back(node.as<std::string>());
+          }
+          if (const std::string* bad = p->set(names))
+            fail("{}: '{}' = '{}': expected one of {}", origin, key, *bad, p->allowed);
         } else {
           using Elem = typename T::value_type;
           require(node.IsSequence(), "{}: '{}': expected a list", origin, key);
@@ -112,6 +122,7 @@ void emitYaml(const FieldList& fields, YAML::Emitter& out) {
       continue;
     }
     out << YAML::Value;
+    std::string doc = e.doc;
     std::visit(
         [&](auto* p) {
           using T = std::remove_pointer_t<decltype(p)>;
@@ -121,7 +132,15 @@ void emitYaml(const FieldList& fields, YAML::Emitter& out) {
             for (const auto& x : *p) out << x;
             out << YAML::EndSeq;
           } else if constexpr (std::is_same_v<T, EnumFieldRef>) {
-            out << p->get();
+            doc += (doc.empty() ? "" : " ") + ("[" + p->choices + "]");  // the names, from the one table
+            const std::vector<std::string> names = p->get();
+            if (p->is_list) {
+              out << YAML::Flow << YAML::BeginSeq;
+              for (const auto& n : names) out << n;
+              out << YAML::EndSeq;
+            } else {
+              out << names.at(0);
+            }
           } else if constexpr (std::is_same_v<T, double>) {
             // Shortest text that reads back to the same double (fmt), YAML spellings for non-finite.
             out << (std::isnan(*p) ? std::string(".nan")
@@ -132,7 +151,7 @@ void emitYaml(const FieldList& fields, YAML::Emitter& out) {
           }
         },
         e.ptr);
-    if (!e.doc.empty()) out << YAML::Comment(e.doc);
+    if (!doc.empty()) out << YAML::Comment(doc);
   }
   out << YAML::EndMap;
 }
@@ -224,10 +243,12 @@ nlohmann::json toJson(const FieldList& fields) {
     }
     std::visit(
         [&](auto* p) {
-          if constexpr (std::is_same_v<std::remove_pointer_t<decltype(p)>, EnumFieldRef>)
-            j[e.key] = p->get();
-          else
+          if constexpr (std::is_same_v<std::remove_pointer_t<decltype(p)>, EnumFieldRef>) {
+            const std::vector<std::string> names = p->get();
+            j[e.key] = p->is_list ? nlohmann::json(names) : nlohmann::json(names.at(0));
+          } else {
             j[e.key] = *p;
+          }
         },
         e.ptr);
   }

@@ -6,7 +6,9 @@
 //   template <class V> void visit(V&& v) {
 //     v("cell_size_m", cell_size_m, "edge of one BEV cell, metres");
 //     v("camera", camera, "camera model");          // nested struct with its own visit()
-//     v("controller", controller, "tango | robohop"); // an enum with a name table (core/enum_names.hpp)
+//     v("controller", controller, "local controller"); // an enum (or a vector of one) with a name
+//                                                      // table (core/enum_names.hpp): YAML and
+//                                                      // `config show` list its names after the doc
 //   }
 // and keeps its defaults in-class and its checks in validate(const ConfigKey& key), which
 // names each field as key("cell_size_m") and passes key / "camera" to a nested struct's
@@ -26,12 +28,32 @@
 
 namespace tango {
 
-// An enum-typed field, read and written as its name through the enum's name table
-// (enumNames(E), core/enum_names.hpp).
+// An enum-typed field (E or std::vector<E>), read and written as names through the
+// enum's name table (enumNames(E), core/enum_names.hpp).
 struct EnumFieldRef {
-  std::function<std::string()> get;
-  std::function<bool(const std::string&)> set;  // false (field unchanged) for an unknown name
-  std::string allowed;                          // "a, b, c" for messages
+  bool is_list = false;                                       // std::vector<E>: a YAML list of names
+  std::function<std::vector<std::string>()> get;              // the names (one for a single value)
+  std::function<const std::string*(const std::vector<std::string>&)> set;  // the first unknown name
+                                                                            // (field unchanged), or null
+  std::string allowed;                                        // "a, b, c" for messages (with aliases)
+  std::string choices;                                        // "a | b | c" for docs (no aliases)
+};
+
+template <class T>
+struct IsEnumVector : std::false_type {};
+template <class E>
+struct IsEnumVector<std::vector<E>> : std::is_enum<E> {};
+// Fields read and written through a name table: enums and vectors of enums.
+template <class T>
+inline constexpr bool kIsEnumField = std::is_enum_v<T> || IsEnumVector<T>::value;
+// The enum of an enum field (E for E and std::vector<E>).
+template <class T>
+struct EnumOf {
+  using type = T;
+};
+template <class E>
+struct EnumOf<std::vector<E>> {
+  using type = E;
 };
 
 using FieldPtr = std::variant<bool*, int*, double*, std::string*, std::uint64_t*,
@@ -67,16 +89,36 @@ FieldList fieldsOf(C& config) {
 
 template <class T>
 void detail::FieldCollector::operator()(const char* key, T& field, const char* doc) {
-  if constexpr (std::is_enum_v<T>) {
-    const auto& table = enumNames(T{});  // found by argument-dependent lookup next to the enum
+  if constexpr (kIsEnumField<T>) {
+    constexpr bool kList = IsEnumVector<T>::value;
+    using E = typename EnumOf<T>::type;
+    const auto& table = enumNames(E{});  // found by argument-dependent lookup next to the enum
     auto ref = std::make_shared<EnumFieldRef>();
-    ref->get = [&field, &table] { return table.name(field); };
-    ref->set = [&field, &table](const std::string& name) {
-      const auto value = table.tryParse(name);
-      if (value) field = *value;
-      return value.has_value();
+    ref->is_list = kList;
+    ref->get = [&field, &table] {
+      if constexpr (kList) {
+        std::vector<std::string> names;
+        for (const E v : field) names.push_back(table.name(v));
+        return names;
+      } else {
+        return std::vector<std::string>{table.name(field)};
+      }
+    };
+    ref->set = [&field, &table](const std::vector<std::string>& names) -> const std::string* {
+      std::vector<E> values;
+      for (const auto& name : names) {
+        const auto value = table.tryParse(name);
+        if (!value) return &name;
+        values.push_back(*value);
+      }
+      if constexpr (kList)
+        field = std::move(values);
+      else
+        field = values.at(0);
+      return nullptr;
     };
     ref->allowed = table.list(", ", true);
+    ref->choices = table.list(" | ");
     out->entries.push_back({key, doc, FieldPtr(ref.get()), nullptr, ref});
   } else if constexpr (std::is_constructible_v<FieldPtr, T*>) {
     out->entries.push_back({key, doc, FieldPtr(&field), nullptr, nullptr});

@@ -86,5 +86,12 @@ template <class E>
 E parseEnum(std::string_view name) {
   return enumNames(E{}).parse(name);
 }
+template <class E>
+std::vector<E> parseEnums(const std::vector<std::string>& names) {
+  std::vector<E> out;
+  out.reserve(names.size());
+  for (const auto& n : names) out.push_back(parseEnum<E>(n));
+  return out;
+}
 
 }  // namespace tango

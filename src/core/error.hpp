@@ -8,7 +8,6 @@
 #include <fmt/format.h>
 
 #include <exception>
-#include <initializer_list>
 #include <stdexcept>
 #include <string>
 
@@ -41,17 +40,6 @@ void require(bool ok, fmt::format_string<Args...> format, Args&&... args) {
 template <typename... Args>
 void invariant(bool ok, fmt::format_string<Args...> format, Args&&... args) {
   if (!ok) throw InternalError(fmt::format(format, std::forward<Args>(args)...));
-}
-
-// Throws "<key> = '<value>': expected one of a, b, c" unless `value` is in `allowed`.
-inline void requireOneOf(const std::string& key, const std::string& value,
-                         std::initializer_list<const char*> allowed) {
-  std::string list;
-  for (const char* a : allowed) {
-    if (value == a) return;
-    list += (list.empty() ? "" : ", ") + std::string(a);
-  }
-  fail("{} = '{}': expected one of {}", key, value, list);
 }
 
 // What an exception that reached the top (the CLI's main, a Python binding) means.

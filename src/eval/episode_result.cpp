@@ -10,7 +10,8 @@
 namespace tango::eval {
 
 std::string RunKey::str() const {
-  return fmt::format("{}|{}|{}|{}|{}|{}", episode_id, controller, goal_source, difficulty, goals, max_steps);
+  return fmt::format("{}|{}|{}|{}|{}|{}", episode_id, enumName(controller), enumName(goal_source), enumName(difficulty),
+                     enumName(goals), max_steps);
 }
 
 double EpisodeResult::softSpl() const {
@@ -22,13 +23,13 @@ nlohmann::json toJson(const EpisodeResult& r) {
   const Backends& b = p.backends;
   return {{"format", kResultFormat},
           {"episode", r.key.episode_id},
-          {"controller", r.key.controller},
-          {"goal_source", r.key.goal_source},
-          {"difficulty", r.key.difficulty},
-          {"goals", r.key.goals},
+          {"controller", enumName(r.key.controller)},
+          {"goal_source", enumName(r.key.goal_source)},
+          {"difficulty", enumName(r.key.difficulty)},
+          {"goals", enumName(r.key.goals)},
           {"max_steps", r.key.max_steps},
-          {"perception", r.perception},
-          {"start_image", r.start_image},
+          {"perception", enumName(r.perception)},
+          {"start_image", enumName(r.start_image)},
           {"outcome", outcomeName(r.outcome)},
           {"success", r.success()},
           {"error", r.error},
@@ -60,6 +61,15 @@ T field(const nlohmann::json& j, const char* key) {
     fail("result line: '{}' = {} has the wrong type", key, j.at(key).dump());
   }
 }
+
+// A name field through its enum's table: "result line: 'controller' = 'x': expected one of ...".
+template <class E>
+E named(const nlohmann::json& j, const char* key) {
+  const std::string name = field<std::string>(j, key);
+  const auto value = enumNames(E{}).tryParse(name);
+  require(value.has_value(), "result line: '{}' = '{}': expected one of {}", key, name, enumNames(E{}).list(", ", true));
+  return *value;
+}
 }  // namespace
 
 EpisodeResult episodeResultFromJson(const nlohmann::json& j) {
@@ -72,14 +82,14 @@ EpisodeResult episodeResultFromJson(const nlohmann::json& j) {
           kResultFormat);
   EpisodeResult r;
   r.key.episode_id = field<std::string>(j, "episode");
-  r.key.controller = field<std::string>(j, "controller");
-  r.key.goal_source = field<std::string>(j, "goal_source");
-  r.key.difficulty = field<std::string>(j, "difficulty");
-  r.key.goals = field<std::string>(j, "goals");
+  r.key.controller = named<nav::ControllerKind>(j, "controller");
+  r.key.goal_source = named<nav::GoalSourceKind>(j, "goal_source");
+  r.key.difficulty = named<sim::Difficulty>(j, "difficulty");
+  r.key.goals = named<GoalKind>(j, "goals");
   r.key.max_steps = field<int>(j, "max_steps");
-  r.perception = field<std::string>(j, "perception");
+  r.perception = named<perception::Backend>(j, "perception");
   // Results written before the field existed all had a known start.
-  r.start_image = j.contains("start_image") ? field<std::string>(j, "start_image") : "known";
+  r.start_image = j.contains("start_image") ? named<StartImage>(j, "start_image") : StartImage::kKnown;
   r.outcome = outcomeFromName(field<std::string>(j, "outcome"));
   r.error = field<std::string>(j, "error");
   r.steps = field<int>(j, "num_steps");

@@ -6,8 +6,12 @@
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 
+#include "eval/eval_modes.hpp"
 #include "eval/metrics.hpp"
 #include "eval/provenance.hpp"
+#include "nav/nav_modes.hpp"
+#include "perception/perception_config.hpp"
+#include "sim/difficulty.hpp"
 
 namespace tango::eval {
 
@@ -16,10 +20,10 @@ inline constexpr int kResultFormat = 2;  // 2: habitat's names, soft_spl, proven
 // Identifies a run; results.jsonl holds at most one line per key.
 struct RunKey {
   std::string episode_id;
-  std::string controller;   // robohop | tango | tango-noswitch
-  std::string goal_source;  // gt-metric | gt-topological | no-gt
-  std::string difficulty;   // easy | hard | full
-  std::string goals;        // teach | alt
+  nav::ControllerKind controller = nav::ControllerKind::kTango;
+  nav::GoalSourceKind goal_source = nav::GoalSourceKind::kGtMetric;
+  sim::Difficulty difficulty = sim::Difficulty::kEasy;
+  GoalKind goals = GoalKind::kTeach;
   int max_steps = 500;
 
   std::string str() const;  // "episode|controller|goal_source|difficulty|goals|max_steps"
@@ -28,8 +32,8 @@ struct RunKey {
 
 struct EpisodeResult {
   RunKey key;
-  std::string perception;      // gt | classical | dnn (no-gt only)
-  std::string start_image = "known";  // known | unknown: whether the localiser was given the start (no-gt)
+  perception::Backend perception = perception::Backend::kGt;  // the preset of no-gt runs; gt for the others
+  StartImage start_image = StartImage::kKnown;  // whether the localiser was given the start (no-gt)
   Outcome outcome = Outcome::kError;
   std::string error;           // message when outcome == kError
   int steps = 0;               // actions taken (habitat's num_steps)

@@ -16,18 +16,15 @@
 
 namespace tango::eval {
 
-RunGoal runGoal(const sim::Episode& episode, const sim::NavMesh& navmesh, const std::string& difficulty,
-                const std::string& goals) {
-  const sim::Difficulty d = sim::parseDifficulty(difficulty);
+RunGoal runGoal(const sim::Episode& episode, const sim::NavMesh& navmesh, sim::Difficulty d, GoalKind goals) {
   RunGoal g;
-  if (goals == "teach") {
+  if (goals == GoalKind::kTeach) {
     g.position = episode.goal_position;
     g.instance_id = episode.goal_instance_id;
     g.image = static_cast<int>(episode.teach_poses.size()) - 1;
     g.start_index = episode.start(d).index;
     return g;
   }
-  require(goals == "alt", "goals '{}': expected teach or alt", goals);
   require(episode.alt_goal.has_value(), "episode '{}' has no alt goal", episode.id);
   const sim::AltGoal& alt = *episode.alt_goal;
   g.position = alt.position;
@@ -48,8 +45,8 @@ namespace {
 nav::NavigatorConfig navigatorConfig(const EvalConfig& config, const RunKey& key, const CameraConfig& camera,
                                      bool no_gt) {
   nav::NavigatorConfig n;
-  n.controller = parseEnum<nav::ControllerKind>(key.controller);
-  n.goal_source = parseEnum<nav::GoalSourceKind>(key.goal_source);
+  n.controller = key.controller;
+  n.goal_source = key.goal_source;
   n.camera = camera;
   n.perception = no_gt ? config.perception : perception::PerceptionConfig{};  // gt: sensor depth, gt traversability
   n.topological = config.topological;
@@ -118,12 +115,12 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
   const sim::NavMesh& navmesh = world_.navmesh;
   const RunGoal goal = runGoal(episode_, navmesh, key.difficulty, key.goals);
   const CameraConfig& camera = episode_.robot_camera;
-  const nav::GoalSourceKind source = parseEnum<nav::GoalSourceKind>(key.goal_source);
+  const nav::GoalSourceKind source = key.goal_source;
   const bool no_gt = source == nav::GoalSourceKind::kTopological;
   EpisodeResult result;
   result.key = key;
-  result.perception = no_gt ? config_.perception_preset : "gt";
-  result.start_image = enumName(config_.start_image);
+  result.perception = no_gt ? config_.perception_preset : perception::Backend::kGt;
+  result.start_image = config_.start_image;
 
   // The Navigator of this run: gt sources know the goal instance, no-gt finds it in the
   // goal teach image (docs/reference.md §9.1) 

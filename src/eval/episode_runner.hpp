@@ -40,10 +40,8 @@ struct RunGoal {
   int start_index = 0;             // teach pose the robot starts from
 };
 
-// tango::Error if the run asks for an alt goal the episode does not have, or an unknown
-// difficulty.
-RunGoal runGoal(const sim::Episode& episode, const sim::NavMesh& navmesh, const std::string& difficulty,
-                const std::string& goals);
+// tango::Error if the run asks for an alt goal the episode does not have.
+RunGoal runGoal(const sim::Episode& episode, const sim::NavMesh& navmesh, sim::Difficulty difficulty, GoalKind goals);
 
 class EpisodeRunner {
  public:

@@ -1,48 +1,32 @@
 #include "eval/eval_config.hpp"
 
-#include <algorithm>
-#include <yaml-cpp/yaml.h>
-
 #include "core/error.hpp"
-#include "nav/nav_modes.hpp"
 
 namespace tango::eval {
 
-const EnumNames<StartImage>& enumNames(StartImage) {
-  static const EnumNames<StartImage> k("start image", {{StartImage::kKnown, "known"}, {StartImage::kUnknown, "unknown"}});
-  return k;
-}
-
 namespace {
 
-// Every value must be a name of E's table (core/enum_names.hpp).
+// A list of runs to make: at least one value, each once.
 template <class E>
-void requireAllNames(const std::string& key, const std::vector<std::string>& values) {
-  require(!values.empty(), "{} is empty: expected at least one value", key);
-  const auto& table = enumNames(E{});
-  for (const auto& v : values)
-    require(table.tryParse(v).has_value(), "{} = '{}': expected one of {}", key, v, table.list(", ", true));
-}
-
-void requireAllOf(const std::string& key, const std::vector<std::string>& values,
-                  std::initializer_list<const char*> allowed) {
-  require(!values.empty(), "{} is empty: expected at least one value", key);
-  for (const auto& v : values) requireOneOf(key, v, allowed);
+void requireRunList(const std::string& key, const std::vector<E>& values) {
+  require(!values.empty(), "{} is empty: expected at least one of {}", key, enumNames(E{}).list(", "));
+  for (std::size_t i = 0; i < values.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      require(values[i] != values[j], "{}: '{}' listed twice", key, enumName(values[i]));
 }
 
 }  // namespace
 
 void EvalConfig::validate(const ConfigKey& key) const {
-  requireAllNames<nav::ControllerKind>(key("controllers"), controllers);
-  requireAllNames<nav::GoalSourceKind>(key("goal_sources"), goal_sources);
-  requireAllOf(key("difficulties"), difficulties, {"easy", "hard", "full"});
-  requireAllOf(key("goals"), goals, {"teach", "alt"});
+  requireRunList(key("controllers"), controllers);
+  requireRunList(key("goal_sources"), goal_sources);
+  requireRunList(key("difficulties"), difficulties);
+  requireRunList(key("goals"), goals);
   require(max_steps >= 1 && max_steps <= 100000, "{} = {}: expected in [1, 100000]", key("max_steps"), max_steps);
   require(success_distance_m > 0 && success_distance_m < 100, "{} = {}: expected in (0, 100)",
           key("success_distance_m"), success_distance_m);
   require(threads >= 0 && threads <= 256, "{} = {}: expected in [0, 256]", key("threads"), threads);
   require(record_episodes >= 0, "{} = {}: expected >= 0", key("record_episodes"), record_episodes);
-  perception::perceptionPreset(perception_preset);  // throws on unknown names
   perception.validate(key / "perception");
   tango.validate(key / "tango");
   robohop.validate(key / "robohop");
@@ -53,27 +37,20 @@ void EvalConfig::validate(const ConfigKey& key) const {
 }
 
 EvalConfig loadEvalConfig(const std::string& path, const std::vector<std::string>& overrides) {
-  // The preset decides the perception defaults that the file's `perception:` keys edit,
-  // so find it first (file, then overrides), then apply everything in order.
-  std::string preset = "classical";
-  std::string text;
-  if (!path.empty()) {
-    text = readTextFile(path);
-    try {
-      const YAML::Node root = YAML::Load(text);
-      if (root && root.IsMap() && root["perception_preset"]) preset = root["perception_preset"].as<std::string>();
-    } catch (const YAML::Exception& e) {
-      fail("{}: not valid YAML: {}", path, e.what());
-    }
-  }
-  for (const auto& o : overrides)
-    if (o.rfind("perception_preset=", 0) == 0) preset = o.substr(std::string("perception_preset=").size());
+  // The preset decides the perception defaults that the file's `perception:` keys edit:
+  // a first pass finds it (file, then overrides), the second applies everything onto it.
+  const std::string text = path.empty() ? std::string() : readTextFile(path);
+  auto apply = [&](EvalConfig& config) {
+    const FieldList fields = fieldsOf(config);
+    if (!path.empty()) applyYaml(fields, text, path);
+    for (const auto& o : overrides) applyOverride(fields, o);
+  };
+  EvalConfig first;
+  apply(first);
   EvalConfig config;
-  config.perception_preset = preset;
-  config.perception = perception::perceptionPreset(preset);
-  const FieldList fields = fieldsOf(config);
-  if (!text.empty()) applyYaml(fields, text, path);
-  for (const auto& o : overrides) applyOverride(fields, o);
+  config.perception_preset = first.perception_preset;
+  config.perception = perception::perceptionPreset(first.perception_preset);
+  apply(config);
   config.validate();
   return config;
 }

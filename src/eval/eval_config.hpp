@@ -7,7 +7,10 @@
 #include "control/controller_config.hpp"
 #include "core/config_key.hpp"
 #include "core/enum_names.hpp"
+#include "eval/eval_modes.hpp"
+#include "nav/nav_modes.hpp"
 #include "perception/perception_config.hpp"
+#include "sim/difficulty.hpp"
 #include "sim/renderer.hpp"
 #include "topomap/gt_metric.hpp"
 #include "topomap/map_builder.hpp"
@@ -15,18 +18,11 @@
 
 namespace tango::eval {
 
-// No-gt runs: whether the localiser is given the start pose's nearest teach image.
-enum class StartImage {
-  kKnown,    // given (the reference's setup)
-  kUnknown,  // not given: the first step searches the whole map, as on a robot
-};
-const EnumNames<StartImage>& enumNames(StartImage);
-
 struct EvalConfig {
-  std::vector<std::string> controllers{"robohop", "tango"};  // robohop | tango | tango-noswitch
-  std::vector<std::string> goal_sources{"gt-metric"};        // gt-metric | gt-topological | no-gt
-  std::vector<std::string> difficulties{"easy", "hard", "full"};
-  std::vector<std::string> goals{"teach"};  // teach | alt (seen-but-unvisited, docs/reference.md §14.1)
+  std::vector<nav::ControllerKind> controllers{nav::ControllerKind::kRoboHop, nav::ControllerKind::kTango};
+  std::vector<nav::GoalSourceKind> goal_sources{nav::GoalSourceKind::kGtMetric};
+  std::vector<sim::Difficulty> difficulties{sim::Difficulty::kEasy, sim::Difficulty::kHard, sim::Difficulty::kFull};
+  std::vector<GoalKind> goals{GoalKind::kTeach};
   int max_steps = 500;
   double success_distance_m = 1.0;  // geodesic, checked before every step and after the last
   int threads = 0;                  // 0 = all cores
@@ -39,8 +35,8 @@ struct EvalConfig {
   bool trajectories = false;        // per-step CSV of every run (trajectory_csv.hpp)
   StartImage start_image = StartImage::kKnown;  // no-gt: known = the start pose's nearest teach image seeds the localiser
                                       // (the reference's setup); unknown = not given (as on a real robot)
-  std::string perception_preset = "classical";  // no-gt back-ends: gt | classical | dnn
-  perception::PerceptionConfig perception = perception::perceptionPreset("classical");  // after the preset
+  perception::Backend perception_preset = perception::Backend::kClassical;  // no-gt back-ends
+  perception::PerceptionConfig perception = perception::perceptionPreset(perception_preset);  // after the preset
   control::TangoControllerConfig tango;
   control::RoboHopConfig robohop;
   topomap::MapBuildConfig map;
@@ -51,8 +47,8 @@ struct EvalConfig {
   void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
-    v("controllers", controllers, "controllers to run: robohop, tango, tango-noswitch");
-    v("goal_sources", goal_sources, "goal sources: gt-metric, gt-topological, no-gt");
+    v("controllers", controllers, "controllers to run");
+    v("goal_sources", goal_sources, "goal sources to run");
     v("difficulties", difficulties, "start distances: easy (3 m), hard (5 m), full (teach start)");
     v("goals", goals, "goal kinds: teach (end of the teach run), alt (seen but unvisited)");
     v("max_steps", max_steps, "step budget per episode");
@@ -65,7 +61,7 @@ struct EvalConfig {
     v("record_failures", record_failures, "record step panels and an MP4 for every run that fails");
     v("trajectories", trajectories, "write each run's per-step trajectory CSV");
     v("start_image", start_image, "no-gt start: known (teach image given to the localiser) or unknown");
-    v("perception_preset", perception_preset, "no-gt perception preset: gt, classical or dnn");
+    v("perception_preset", perception_preset, "no-gt perception preset");
     v("perception", perception, "no-gt perception back-ends (edits the preset)");
     v("tango", tango, "TANGO controller (docs/reference.md §11)");
     v("robohop", robohop, "RoboHop controller (docs/reference.md §12)");

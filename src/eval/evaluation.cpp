@@ -36,8 +36,8 @@ namespace tango::eval {
 
 std::vector<RunKey> runKeysFor(const sim::Episode& episode, const EvalConfig& config) {
   std::vector<RunKey> keys;
-  for (const auto& goals : config.goals) {
-    if (goals == "alt" && !episode.alt_goal) continue;
+  for (const GoalKind goals : config.goals) {
+    if (goals == GoalKind::kAlt && !episode.alt_goal) continue;
     for (const auto& source : config.goal_sources)
       for (const auto& controller : config.controllers)
         for (const auto& difficulty : config.difficulties)
@@ -50,7 +50,8 @@ namespace {
 
 // A run's picture name: <controller>_<source>_<difficulty>_<goals>_<steps>.png.
 std::string runName(const RunKey& k) {
-  return fmt::format("{}_{}_{}_{}_{}", k.controller, k.goal_source, k.difficulty, k.goals, k.max_steps);
+  return fmt::format("{}_{}_{}_{}_{}", enumName(k.controller), enumName(k.goal_source), enumName(k.difficulty),
+                     enumName(k.goals), k.max_steps);
 }
 
 // The config is part of the results' identity: a resumed run must use the same one.

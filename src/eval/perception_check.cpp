@@ -278,8 +278,10 @@ PerceptionCheckReport checkPerception(const std::filesystem::path& dataset_dir, 
   const sim::DatasetIndex index = sim::loadDatasetIndex(dataset_dir);
   require(!index.episodes.empty(), "dataset '{}' lists no episodes", dataset_dir.string());
   PerceptionCheckReport report;
-  report.perception = config.perception_preset;
-  report.matcher_feature = config.perception.matcher == "classical" ? config.perception.classical.matcher.feature : "";
+  report.perception = enumName(config.perception_preset);
+  report.matcher_feature = config.perception.matcher == perception::Backend::kClassical
+                               ? enumName(config.perception.classical.matcher.feature)
+                               : "";
   report.total.name = "all";
   const std::size_t count = options.episodes > 0 ? std::min<std::size_t>(options.episodes, index.episodes.size())
                                                  : index.episodes.size();

@@ -14,8 +14,10 @@ namespace {
 
 std::string hex16(std::uint64_t h) { return fmt::format("{:016x}", h); }
 
-std::string dnnModel(const std::string& kind, const std::string& model) {
-  return kind == "dnn" ? "dnn:" + model : kind;
+// A back-end by its name; dnn back-ends with their weights.
+template <class B>
+std::string backendName(B backend, const std::string& model) {
+  return backend == B::kDnn ? "dnn:" + model : enumName(backend);
 }
 
 }  // namespace
@@ -42,15 +44,13 @@ std::string resultConfigHash(const EvalConfig& config) {
   return hex16(fnv1a64(toJson(fieldsOf(c)).dump()));
 }
 
-Backends backendsFor(const EvalConfig& config, const std::string& goal_source) {
-  if (goal_source != "no-gt") {
-    const perception::PerceptionConfig gt;  // the simulator's ground truth, sensor depth
-    return {gt.segmenter, gt.matcher, gt.depth, gt.traversability};
-  }
-  const perception::PerceptionConfig& p = config.perception;
+Backends backendsFor(const EvalConfig& config, nav::GoalSourceKind goal_source) {
+  // gt sources: the simulator's ground truth and sensor depth.
+  const perception::PerceptionConfig p =
+      goal_source == nav::GoalSourceKind::kTopological ? config.perception : perception::PerceptionConfig{};
   // The dnn matcher's weights are SuperPoint's; LightGlue (if any) is part of its config hash.
-  return {dnnModel(p.segmenter, p.dnn.fastsam.model), dnnModel(p.matcher, p.dnn.superpoint.model),
-          dnnModel(p.depth, p.dnn.depth_anything.model), dnnModel(p.traversability, p.dnn.clip.model)};
+  return {backendName(p.segmenter, p.dnn.fastsam.model), backendName(p.matcher, p.dnn.superpoint.model),
+          backendName(p.depth, p.dnn.depth_anything.model), backendName(p.traversability, p.dnn.clip.model)};
 }
 
 Provenance evalProvenance(const EvalConfig& config, const std::filesystem::path& dataset_dir) {

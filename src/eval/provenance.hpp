@@ -36,7 +36,7 @@ std::string resultConfigHash(const EvalConfig& config);
 
 // What served each component for a goal source: gt-metric and gt-topological runs use the
 // simulator's ground truth, no-gt runs the configured perception.
-Backends backendsFor(const EvalConfig& config, const std::string& goal_source);
+Backends backendsFor(const EvalConfig& config, nav::GoalSourceKind goal_source);
 
 // Version, commit and the two hashes (backends left empty: they depend on the run).
 // tango::Error if dataset_dir has no dataset.json.

@@ -16,15 +16,6 @@
 namespace tango::eval {
 namespace {
 
-// Orders rows and columns as the paper does.
-int rank(const std::string& v) {
-  static const std::vector<std::string> order{"robohop", "tango-noswitch", "tango", "gt-metric",
-                                              "gt-topological", "no-gt", "topological", "easy",
-                                              "hard", "full", "teach", "alt"};
-  const auto it = std::find(order.begin(), order.end(), v);
-  return it == order.end() ? static_cast<int>(order.size()) : static_cast<int>(it - order.begin());
-}
-
 std::string cell(const GroupStats* g) {
   if (g == nullptr) return "–";
   return fmt::format("{:.1f} [{:.0f}–{:.0f}] ({}/{}), SPL {:.2f}, soft {:.2f}", g->success_pct,
@@ -32,9 +23,8 @@ std::string cell(const GroupStats* g) {
                      g->mean_soft_spl);
 }
 
-const GroupStats* find(const std::vector<GroupStats>& groups, const std::string& controller,
-                       const std::string& source, const std::string& difficulty, const std::string& goals,
-                       int max_steps) {
+const GroupStats* find(const std::vector<GroupStats>& groups, nav::ControllerKind controller,
+                       nav::GoalSourceKind source, sim::Difficulty difficulty, GoalKind goals, int max_steps) {
   for (const auto& g : groups)
     if (g.controller == controller && g.goal_source == source && g.difficulty == difficulty && g.goals == goals &&
         g.max_steps == max_steps)
@@ -42,22 +32,31 @@ const GroupStats* find(const std::vector<GroupStats>& groups, const std::string&
   return nullptr;
 }
 
+// The values present, in the paper's order (the enums are declared in it).
 template <class F>
-std::vector<std::string> distinct(const std::vector<GroupStats>& groups, F get) {
-  std::set<std::string> s;
+auto distinct(const std::vector<GroupStats>& groups, F get) {
+  using E = std::decay_t<decltype(get(groups.front()))>;
+  std::set<E> s;
   for (const auto& g : groups) s.insert(get(g));
-  std::vector<std::string> v(s.begin(), s.end());
-  std::sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return std::make_pair(rank(a), a) < std::make_pair(rank(b), b); });
-  return v;
+  return std::vector<E>(s.begin(), s.end());
+}
+
+// The names of `values` (a table's header).
+template <class E>
+std::vector<std::string> names(const std::vector<E>& values) {
+  std::vector<std::string> out;
+  for (const E v : values) out.push_back(enumName(v));
+  return out;
 }
 
 }  // namespace
 
 std::vector<GroupStats> groupResults(const std::vector<EpisodeResult>& results) {
-  using Key = std::tuple<std::string, std::string, std::string, std::string, int>;
+  // Ordered as the paper's tables: goal source, controller, goals, longest budget first, difficulty.
+  using Key = std::tuple<nav::GoalSourceKind, nav::ControllerKind, GoalKind, int, sim::Difficulty>;
   std::map<Key, GroupStats> by_key;
   for (const auto& r : results) {
-    const Key key{r.key.controller, r.key.goal_source, r.key.difficulty, r.key.goals, r.key.max_steps};
+    const Key key{r.key.goal_source, r.key.controller, r.key.goals, -r.key.max_steps, r.key.difficulty};
     GroupStats& g = by_key[key];
     g.controller = r.key.controller;
     g.goal_source = r.key.goal_source;
@@ -85,10 +84,6 @@ std::vector<GroupStats> groupResults(const std::vector<EpisodeResult>& results) 
       *mean /= n;
     out.push_back(g);
   }
-  std::sort(out.begin(), out.end(), [](const GroupStats& a, const GroupStats& b) {
-    return std::make_tuple(rank(a.goal_source), rank(a.controller), rank(a.goals), -a.max_steps, rank(a.difficulty)) <
-           std::make_tuple(rank(b.goal_source), rank(b.controller), rank(b.goals), -b.max_steps, rank(b.difficulty));
-  });
   return out;
 }
 
@@ -97,7 +92,7 @@ std::string summaryMarkdown(const std::vector<GroupStats>& groups) {
       "# tango evaluation summary\n\nCells: success % [95 % Wilson interval] (successes/episodes), mean SPL, mean "
       "soft-SPL (docs/results_format.md).\n";
   if (groups.empty()) return md + "\nNo results yet.\n";
-  const std::vector<std::string> difficulties = distinct(groups, [](const auto& g) { return g.difficulty; });
+  const std::vector<sim::Difficulty> difficulties = distinct(groups, [](const auto& g) { return g.difficulty; });
   int main_steps = 0;
   for (const auto& g : groups) main_steps = std::max(main_steps, g.max_steps);
 
@@ -112,13 +107,13 @@ std::string summaryMarkdown(const std::vector<GroupStats>& groups) {
   };
 
   md += fmt::format("\n## Table I: success rate by controller and goal source ({} steps, teach goals)\n\n", main_steps);
-  md += header("goal source / controller", difficulties);
-  for (const auto& source : distinct(groups, [](const auto& g) { return g.goal_source; }))
-    for (const auto& controller : distinct(groups, [](const auto& g) { return g.controller; })) {
-      std::string row = fmt::format("| {} / {} |", source, controller);
+  md += header("goal source / controller", names(difficulties));
+  for (const auto source : distinct(groups, [](const auto& g) { return g.goal_source; }))
+    for (const auto controller : distinct(groups, [](const auto& g) { return g.controller; })) {
+      std::string row = fmt::format("| {} / {} |", enumName(source), enumName(controller));
       bool any = false;
-      for (const auto& d : difficulties) {
-        const GroupStats* g = find(groups, controller, source, d, "teach", main_steps);
+      for (const auto d : difficulties) {
+        const GroupStats* g = find(groups, controller, source, d, GoalKind::kTeach, main_steps);
         any |= g != nullptr;
         row += " " + cell(g) + " |";
       }
@@ -127,27 +122,31 @@ std::string summaryMarkdown(const std::vector<GroupStats>& groups) {
 
   // Table III: auto-switch ablation (paper: GT-metric, hard, 250 steps).
   std::string t3;
-  for (const auto& source : distinct(groups, [](const auto& g) { return g.goal_source; }))
-    for (const char* controller : {"tango-noswitch", "tango"})
-      if (const GroupStats* g = find(groups, controller, source, "hard", "teach", 250))
-        t3 += fmt::format("| {} / {} | {} |\n", source, controller, cell(g));
-  if (!t3.empty()) md += "\n## Table III: auto-switch (hard, 250 steps)\n\n" + header("goal source / controller", {"hard"}) + t3;
+  for (const auto source : distinct(groups, [](const auto& g) { return g.goal_source; }))
+    for (const auto controller : {nav::ControllerKind::kTangoNoSwitch, nav::ControllerKind::kTango})
+      if (const GroupStats* g = find(groups, controller, source, sim::Difficulty::kHard, GoalKind::kTeach, 250))
+        t3 += fmt::format("| {} / {} | {} |\n", enumName(source), enumName(controller), cell(g));
+  if (!t3.empty())
+    md += "\n## Table III: auto-switch (hard, 250 steps)\n\n" +
+          header("goal source / controller", {enumName(sim::Difficulty::kHard)}) + t3;
 
   // Table IV: teach vs alt goals.
   std::string t4;
-  for (const auto& source : distinct(groups, [](const auto& g) { return g.goal_source; }))
-    for (const auto& controller : distinct(groups, [](const auto& g) { return g.controller; }))
-      for (const char* goals : {"teach", "alt"}) {
-        std::string row = fmt::format("| {} / {} / {} |", source, controller, goals);
+  for (const auto source : distinct(groups, [](const auto& g) { return g.goal_source; }))
+    for (const auto controller : distinct(groups, [](const auto& g) { return g.controller; }))
+      for (const auto goals : {GoalKind::kTeach, GoalKind::kAlt}) {
+        std::string row = fmt::format("| {} / {} / {} |", enumName(source), enumName(controller), enumName(goals));
         bool any_alt = false;
-        for (const auto& d : difficulties) {
+        for (const auto d : difficulties) {
           const GroupStats* g = find(groups, controller, source, d, goals, main_steps);
           row += " " + cell(g) + " |";
-          any_alt |= find(groups, controller, source, d, "alt", main_steps) != nullptr;
+          any_alt |= find(groups, controller, source, d, GoalKind::kAlt, main_steps) != nullptr;
         }
         if (any_alt) t4 += row + "\n";
       }
-  if (!t4.empty()) md += "\n## Table IV: teach vs alt (seen-but-unvisited) goals\n\n" + header("goal source / controller / goals", difficulties) + t4;
+  if (!t4.empty())
+    md += "\n## Table IV: teach vs alt (seen-but-unvisited) goals\n\n" +
+          header("goal source / controller / goals", names(difficulties)) + t4;
 
   md += "\n## All groups\n\n| controller | goal source | difficulty | goals | max steps | episodes | success % | "
         "95 % CI | SPL | soft-SPL | num steps | distance to goal (m) | collisions | fallback % | lost % | errors |\n"
@@ -156,7 +155,8 @@ std::string summaryMarkdown(const std::vector<GroupStats>& groups) {
     md += fmt::format(
         "| {} | {} | {} | {} | {} | {} | {:.1f} | {:.1f}–{:.1f} | {:.3f} | {:.3f} | {:.1f} | {:.2f} | {:.1f} | {:.1f} | "
         "{:.1f} | {} |\n",
-        g.controller, g.goal_source, g.difficulty, g.goals, g.max_steps, g.episodes, g.success_pct,
+        enumName(g.controller), enumName(g.goal_source), enumName(g.difficulty), enumName(g.goals), g.max_steps,
+        g.episodes, g.success_pct,
         100.0 * g.success_ci.low, 100.0 * g.success_ci.high, g.mean_spl, g.mean_soft_spl, g.mean_num_steps,
         g.mean_distance_to_goal, g.mean_collisions, 100.0 * g.mean_fallback_fraction, 100.0 * g.mean_lost_fraction,
         g.errors);
@@ -169,7 +169,8 @@ std::string summaryCsv(const std::vector<GroupStats>& groups) {
       "success_ci_high,spl,soft_spl,num_steps,distance_to_goal,collisions,fallback_fraction,lost_fraction\n";
   for (const auto& g : groups)
     csv += fmt::format("{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f},{:.3f},{:.2f},{:.4f},{:.4f}\n",
-                       g.controller, g.goal_source, g.difficulty, g.goals, g.max_steps, g.episodes, g.successes,
+                       enumName(g.controller), enumName(g.goal_source), enumName(g.difficulty), enumName(g.goals),
+                       g.max_steps, g.episodes, g.successes,
                        g.errors, g.success_pct / 100.0, g.success_ci.low, g.success_ci.high, g.mean_spl,
                        g.mean_soft_spl, g.mean_num_steps, g.mean_distance_to_goal, g.mean_collisions,
                        g.mean_fallback_fraction, g.mean_lost_fraction);

@@ -15,7 +15,10 @@ namespace tango::eval {
 // Aggregate over the runs sharing everything but the episode; means are over all runs of
 // the group (errors count as failures with their recorded values).
 struct GroupStats {
-  std::string controller, goal_source, difficulty, goals;
+  nav::ControllerKind controller = nav::ControllerKind::kTango;
+  nav::GoalSourceKind goal_source = nav::GoalSourceKind::kGtMetric;
+  sim::Difficulty difficulty = sim::Difficulty::kEasy;
+  GoalKind goals = GoalKind::kTeach;
   int max_steps = 0;
   int episodes = 0;
   int successes = 0;

@@ -36,12 +36,12 @@ void checkPerception(const EvalConfig& config, const sim::Episode& episode) {
   const perception::PerceptionContext robot{episode.robot_camera, nullptr};
   const perception::PerceptionContext teach{episode.teach_camera, nullptr};
   try {
-    if (p.segmenter != "gt") perception::makeSegmenter(p, teach);
-    if (p.matcher != "gt") perception::makeSegmentMatcher(p, teach);
-    if (p.depth != "sensor") perception::makeDepthSource(p, robot);
-    if (p.traversability != "gt") perception::makeTraversability(p, robot);
+    if (p.segmenter != perception::Backend::kGt) perception::makeSegmenter(p, teach);
+    if (p.matcher != perception::Backend::kGt) perception::makeSegmentMatcher(p, teach);
+    if (p.depth != perception::DepthBackend::kSensor) perception::makeDepthSource(p, robot);
+    if (p.traversability != perception::TraversabilityBackend::kGt) perception::makeTraversability(p, robot);
   } catch (const Error& e) {
-    fail("no-gt perception (--perception {}) cannot be set up: {}", config.perception_preset, e.what());
+    fail("no-gt perception (--perception {}) cannot be set up: {}", enumName(config.perception_preset), e.what());
   }
 }
 
@@ -55,8 +55,8 @@ void checkEvalSetup(const EvalConfig& config, const fs::path& dataset_dir, const
     require(std::find(index.episodes.begin(), index.episodes.end(), id) != index.episodes.end(),
             "--record: '{}' is not an episode of the dataset (see its dataset.json)", id);
   const fs::path scenes_root = sim::datasetScenesRoot(dataset_dir, index, config.scenes_root);
-  const bool no_gt = std::find(config.goal_sources.begin(), config.goal_sources.end(), "no-gt") !=
-                     config.goal_sources.end();
+  const bool no_gt = std::find(config.goal_sources.begin(), config.goal_sources.end(),
+                               nav::GoalSourceKind::kTopological) != config.goal_sources.end();
   bool perception_checked = false;
   for (const auto& name : index.episodes) {
     if (!selection.wants(name)) continue;

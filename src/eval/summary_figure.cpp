@@ -14,22 +14,22 @@ constexpr auto kFont = cv::FONT_HERSHEY_SIMPLEX;
 constexpr int kBarW = 22, kBarGap = 4, kDifficultyGap = 30;  // pixels
 constexpr int kAxisW = 44;                                   // tick labels left of each plot
 
-cv::Scalar controllerColor(const std::string& controller) {
-  if (controller == "robohop") return {60, 130, 230};         // orange (BGR)
-  if (controller == "tango") return {180, 120, 30};           // blue
-  if (controller == "tango-noswitch") return {200, 190, 110}; // light blue
+cv::Scalar controllerColor(nav::ControllerKind controller) {
+  switch (controller) {
+    case nav::ControllerKind::kRoboHop: return {60, 130, 230};         // orange (BGR)
+    case nav::ControllerKind::kTango: return {180, 120, 30};           // blue
+    case nav::ControllerKind::kTangoNoSwitch: return {200, 190, 110};  // light blue
+  }
   return {120, 120, 120};
 }
 
-template <class T>
-std::vector<std::string> ordered(const std::vector<GroupStats>& groups, T get, const std::vector<std::string>& order) {
-  std::set<std::string> present;
+// The values present, in the paper's order (the enums are declared in it).
+template <class F>
+auto ordered(const std::vector<GroupStats>& groups, F get) {
+  using E = std::decay_t<decltype(get(groups.front()))>;
+  std::set<E> present;
   for (const auto& g : groups) present.insert(get(g));
-  std::vector<std::string> out;
-  for (const auto& o : order)
-    if (present.erase(o)) out.push_back(o);
-  out.insert(out.end(), present.begin(), present.end());
-  return out;
+  return std::vector<E>(present.begin(), present.end());
 }
 
 int textWidth(const std::string& s, double scale) {
@@ -59,12 +59,11 @@ cv::Mat drawSummaryFigure(const std::vector<GroupStats>& all) {
   for (const auto& g : all) main_steps = std::max(main_steps, g.max_steps);
   std::vector<GroupStats> groups;
   for (const auto& g : all)
-    if (g.goals == "teach" && g.max_steps == main_steps) groups.push_back(g);
+    if (g.goals == GoalKind::kTeach && g.max_steps == main_steps) groups.push_back(g);
 
-  const auto sources = ordered(groups, [](const auto& g) { return g.goal_source; },
-                               {"gt-metric", "gt-topological", "no-gt", "topological"});
-  const auto controllers = ordered(groups, [](const auto& g) { return g.controller; }, {"robohop", "tango-noswitch", "tango"});
-  const auto difficulties = ordered(groups, [](const auto& g) { return g.difficulty; }, {"easy", "hard", "full"});
+  const auto sources = ordered(groups, [](const auto& g) { return g.goal_source; });
+  const auto controllers = ordered(groups, [](const auto& g) { return g.controller; });
+  const auto difficulties = ordered(groups, [](const auto& g) { return g.difficulty; });
 
   const std::vector<Plot> plots{
       {"success % (95 % CI)", 100.0, {0, 25, 50, 75, 100}, [](double v) { return fmt::format("{:.0f}", v); },
@@ -80,7 +79,7 @@ cv::Mat drawSummaryFigure(const std::vector<GroupStats>& all) {
   const int bars_w = static_cast<int>(difficulties.size()) *
                          (static_cast<int>(controllers.size()) * (kBarW + kBarGap) + kDifficultyGap) + 10;
   int col_w = kAxisW + bars_w;
-  for (const auto& s : sources) col_w = std::max(col_w, textWidth(s, 0.6) + 20);
+  for (const auto s : sources) col_w = std::max(col_w, textWidth(enumName(s), 0.6) + 20);
   for (const auto& p : plots) col_w = std::max(col_w, kAxisW + textWidth(p.title, 0.42) + 20);
 
   // Vertical layout: source name, then per plot a title, the plot (value labels above the
@@ -99,10 +98,10 @@ cv::Mat drawSummaryFigure(const std::vector<GroupStats>& all) {
       fmt::format("{} steps, teach goals; whiskers: 95 % Wilson interval of the success rate", main_steps);
   const int width = std::max({360, col_w * std::max<int>(1, static_cast<int>(sources.size())) + 10,
                               textWidth(note, 0.4) + 20});
-  std::vector<std::pair<cv::Point, std::string>> legend;
+  std::vector<std::pair<cv::Point, nav::ControllerKind>> legend;
   int lx = 10, ly = y + 22;
-  for (const auto& c : controllers) {
-    const int item_w = 18 + textWidth(c, 0.45) + 24;
+  for (const auto c : controllers) {
+    const int item_w = 18 + textWidth(enumName(c), 0.45) + 24;
     if (lx + item_w > width && lx > 10) {
       lx = 10;
       ly += 22;
@@ -115,7 +114,7 @@ cv::Mat drawSummaryFigure(const std::vector<GroupStats>& all) {
 
   for (std::size_t s = 0; s < sources.size(); ++s) {
     const int x0 = static_cast<int>(s) * col_w + 10;
-    text(img, sources[s], {x0, source_y}, 0.6);
+    text(img, enumName(sources[s]), {x0, source_y}, 0.6);
     for (int p = 0; p < 2; ++p) {
       const Plot& plot = plots[static_cast<std::size_t>(p)];
       const int top = plot_top[p], h = plot_h[p], ax = x0 + kAxisW;
@@ -127,9 +126,9 @@ cv::Mat drawSummaryFigure(const std::vector<GroupStats>& all) {
         text(img, label, {ax - 8 - textWidth(label, 0.35), to_y(t) + 4}, 0.35, {80, 80, 80});
       }
       int x = ax + 8;
-      for (const auto& d : difficulties) {
+      for (const auto d : difficulties) {
         const int group_x = x;
-        for (const auto& c : controllers) {
+        for (const auto c : controllers) {
           const auto it = std::find_if(groups.begin(), groups.end(), [&](const GroupStats& g) {
             return g.goal_source == sources[s] && g.controller == c && g.difficulty == d;
           });
@@ -151,14 +150,14 @@ cv::Mat drawSummaryFigure(const std::vector<GroupStats>& all) {
           }
           x += kBarW + kBarGap;
         }
-        text(img, d, {group_x, top + h + 17}, 0.45);
+        text(img, enumName(d), {group_x, top + h + 17}, 0.45);
         x += kDifficultyGap;
       }
     }
   }
   for (const auto& [at, c] : legend) {
     cv::rectangle(img, {at.x, at.y - 12}, {at.x + 14, at.y + 2}, controllerColor(c), cv::FILLED);
-    text(img, c, {at.x + 18, at.y}, 0.45);
+    text(img, enumName(c), {at.x + 18, at.y}, 0.45);
   }
   text(img, note, {10, note_y}, 0.4, {60, 60, 60});
   return img;

@@ -29,13 +29,13 @@ struct VelocityConfig {
 };
 
 struct NavigatorConfig {
-  ControllerKind controller = ControllerKind::kTango;          // tango | tango-noswitch | robohop
-  GoalSourceKind goal_source = GoalSourceKind::kTopological;   // gt-metric | gt-topological | topological
+  ControllerKind controller = ControllerKind::kTango;
+  GoalSourceKind goal_source = GoalSourceKind::kTopological;
   // The robot camera: its mount height above the floor (the BEV's floor; tango.bev's
   // camera_height_m is replaced by it) and depth range, and the size and hfov of frames
   // that come without their own intrinsics.
   CameraConfig camera;
-  perception::PerceptionConfig perception = perception::perceptionPreset("classical");  // live-frame back-ends
+  perception::PerceptionConfig perception = perception::perceptionPreset(perception::Backend::kClassical);  // live-frame back-ends
   topomap::TopologicalGoalConfig topological;  // localiser and planner (topological source)
   topomap::GtMetricConfig gt_metric;           // gt-metric goal masks
   control::TangoControllerConfig tango;        // TANGO controller; time_delta_s is also the step time of
@@ -47,8 +47,8 @@ struct NavigatorConfig {
   void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
-    v("controller", controller, "local controller: tango | tango-noswitch | robohop");
-    v("goal_source", goal_source, "goal source: gt-metric | gt-topological | topological");
+    v("controller", controller, "local controller");
+    v("goal_source", goal_source, "where the per-step goal mask comes from");
     v("camera", camera, "robot camera (mount height, depth range, default intrinsics)");
     v("perception", perception, "live-frame back-ends: segmenter, depth, traversability");
     v("topological", topological, "localiser and planner (docs/reference.md §8-9)");

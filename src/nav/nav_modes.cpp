@@ -3,18 +3,18 @@
 namespace tango::nav {
 
 const EnumNames<ControllerKind>& enumNames(ControllerKind) {
-  static const EnumNames<ControllerKind> k("controller", {{ControllerKind::kTango, "tango"},
+  static const EnumNames<ControllerKind> k("controller", {{ControllerKind::kRoboHop, "robohop"},
                                                           {ControllerKind::kTangoNoSwitch, "tango-noswitch"},
-                                                          {ControllerKind::kRoboHop, "robohop"}});
+                                                          {ControllerKind::kTango, "tango"}});
   return k;
 }
 
 const EnumNames<GoalSourceKind>& enumNames(GoalSourceKind) {
-  // "no-gt" is how eval's results and configs spell the topological source.
+  // "topological" (the map with localisation, the Navigator's first spelling) reads as no-gt.
   static const EnumNames<GoalSourceKind> k("goal source", {{GoalSourceKind::kGtMetric, "gt-metric"},
                                                            {GoalSourceKind::kGtTopological, "gt-topological"},
-                                                           {GoalSourceKind::kTopological, "topological"},
-                                                           {GoalSourceKind::kTopological, "no-gt", true}});
+                                                           {GoalSourceKind::kTopological, "no-gt"},
+                                                           {GoalSourceKind::kTopological, "topological", true}});
   return k;
 }
 

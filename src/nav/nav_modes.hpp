@@ -7,13 +7,13 @@ namespace tango::nav {
 
 // The local controller (paper §III-C): TANGO with the RoboHop fallback when no
 // traversable ground is visible, TANGO alone (drives straight without a path), or
-// RoboHop segment servoing alone.
-enum class ControllerKind { kTango, kTangoNoSwitch, kRoboHop };
+// RoboHop segment servoing alone. (Declared in the paper's table order: reports sort by it.)
+enum class ControllerKind { kRoboHop, kTangoNoSwitch, kTango };
 
 // Where the per-step goal mask comes from: simulator geodesic distances of the visible
 // instances (gt-metric), the map built from simulator instance ids with the view
 // associated by id (gt-topological), or the topological map with the view localised by
-// the perception back-ends (topological, no ground truth; spelt no-gt in eval results).
+// the perception back-ends (no-gt: the paper's "No-GT"; "topological" is accepted too).
 enum class GoalSourceKind { kGtMetric, kGtTopological, kTopological };
 
 // How a step's view was placed in the map.

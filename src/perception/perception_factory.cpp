@@ -15,78 +15,104 @@
 
 namespace tango::perception {
 
+const EnumNames<Backend>& enumNames(Backend) {
+  static const EnumNames<Backend> k("perception back-end",
+                                    {{Backend::kGt, "gt"}, {Backend::kClassical, "classical"}, {Backend::kDnn, "dnn"}});
+  return k;
+}
+
+const EnumNames<DepthBackend>& enumNames(DepthBackend) {
+  static const EnumNames<DepthBackend> k("depth back-end", {{DepthBackend::kSensor, "sensor"}, {DepthBackend::kDnn, "dnn"}});
+  return k;
+}
+
+const EnumNames<TraversabilityBackend>& enumNames(TraversabilityBackend) {
+  static const EnumNames<TraversabilityBackend> k("traversability back-end", {{TraversabilityBackend::kGt, "gt"},
+                                                                              {TraversabilityBackend::kGeometric, "geometric"},
+                                                                              {TraversabilityBackend::kDnn, "dnn"}});
+  return k;
+}
+
+const EnumNames<PlaceBackend>& enumNames(PlaceBackend) {
+  static const EnumNames<PlaceBackend> k(
+      "place back-end", {{PlaceBackend::kNone, "none"}, {PlaceBackend::kVlad, "vlad"}, {PlaceBackend::kDnn, "dnn"}});
+  return k;
+}
+
 void PerceptionConfig::validate(const ConfigKey& key) const {
-  requireOneOf(key("segmenter"), segmenter, {"gt", "classical", "dnn"});
-  requireOneOf(key("matcher"), matcher, {"gt", "classical", "dnn"});
-  requireOneOf(key("depth"), depth, {"sensor", "dnn"});
-  requireOneOf(key("traversability"), traversability, {"gt", "geometric", "dnn"});
-  requireOneOf(key("place"), place, {"none", "vlad", "dnn"});
   gt.validate(key / "gt");
   classical.validate(key / "classical");
   dnn.validate(key / "dnn");
 }
 
-PerceptionConfig perceptionPreset(const std::string& name) {
+PerceptionConfig perceptionPreset(Backend preset) {
   PerceptionConfig c;
-  if (name == "gt") return c;
-  if (name == "classical") {
-    c.segmenter = "classical";
-    c.matcher = "classical";
-    c.depth = "sensor";
-    c.traversability = "geometric";
-    c.place = "vlad";
-    return c;
+  switch (preset) {
+    case Backend::kGt:
+      return c;
+    case Backend::kClassical:
+      c.segmenter = c.matcher = Backend::kClassical;
+      c.depth = DepthBackend::kSensor;
+      c.traversability = TraversabilityBackend::kGeometric;
+      c.place = PlaceBackend::kVlad;
+      return c;
+    case Backend::kDnn:
+      c.segmenter = c.matcher = Backend::kDnn;
+      c.depth = DepthBackend::kDnn;
+      c.traversability = TraversabilityBackend::kDnn;
+      c.place = PlaceBackend::kVlad;  // over SuperPoint descriptors: no extra model needed
+      return c;
   }
-  if (name == "dnn") {
-    c.segmenter = "dnn";
-    c.matcher = "dnn";
-    c.depth = "dnn";
-    c.traversability = "dnn";
-    c.place = "vlad";  // over SuperPoint descriptors: no extra model needed
-    return c;
-  }
-  fail("perception preset '{}': expected gt, classical or dnn", name);
+  fail("perception preset {}: not a preset", static_cast<int>(preset));
 }
+
+PerceptionConfig perceptionPreset(const std::string& name) { return perceptionPreset(parseEnum<Backend>(name)); }
 
 std::unique_ptr<Segmenter> makeSegmenter(const PerceptionConfig& config, const PerceptionContext& context) {
   config.validate();
-  if (config.segmenter == "gt") return makeGtSegmenter(config.gt, context);
-  if (config.segmenter == "classical") return makeGraphSegmenter(config.classical.segmenter);
-  if (config.segmenter == "dnn")
-    return makeFastSamSegmenter(config.dnn.fastsam, {context.camera.width, context.camera.height});
-  fail("perception.segmenter = '{}': back-end not built into this tango", config.segmenter);
+  switch (config.segmenter) {
+    case Backend::kGt: return makeGtSegmenter(config.gt, context);
+    case Backend::kClassical: return makeGraphSegmenter(config.classical.segmenter);
+    case Backend::kDnn: return makeFastSamSegmenter(config.dnn.fastsam, {context.camera.width, context.camera.height});
+  }
+  fail("perception.segmenter = {}: not a back-end", static_cast<int>(config.segmenter));
 }
 
 std::unique_ptr<SegmentMatcher> makeSegmentMatcher(const PerceptionConfig& config, const PerceptionContext& context) {
   config.validate();
-  if (config.matcher == "gt") return makeGtSegmentMatcher();
-  if (config.matcher == "classical") return makeFeatureMatcher(config.classical.matcher);
-  if (config.matcher == "dnn")
-    return makeSuperPointLightGlue(config.dnn.superpoint, config.dnn.lightglue,
-                                   {context.camera.width, context.camera.height});
-  fail("perception.matcher = '{}': back-end not built into this tango", config.matcher);
+  switch (config.matcher) {
+    case Backend::kGt: return makeGtSegmentMatcher();
+    case Backend::kClassical: return makeFeatureMatcher(config.classical.matcher);
+    case Backend::kDnn:
+      return makeSuperPointLightGlue(config.dnn.superpoint, config.dnn.lightglue,
+                                     {context.camera.width, context.camera.height});
+  }
+  fail("perception.matcher = {}: not a back-end", static_cast<int>(config.matcher));
 }
 
 std::unique_ptr<DepthSource> makeDepthSource(const PerceptionConfig& config, const PerceptionContext& context) {
   config.validate();
-  if (config.depth == "sensor") return makeSensorDepth();
-  if (config.depth == "dnn")
-    return makeDepthAnything(config.dnn.depth_anything, {context.camera.width, context.camera.height});
-  fail("perception.depth = '{}': back-end not built into this tango", config.depth);
+  switch (config.depth) {
+    case DepthBackend::kSensor: return makeSensorDepth();
+    case DepthBackend::kDnn: return makeDepthAnything(config.dnn.depth_anything, {context.camera.width, context.camera.height});
+  }
+  fail("perception.depth = {}: not a back-end", static_cast<int>(config.depth));
 }
 
 std::unique_ptr<Traversability> makeTraversability(const PerceptionConfig& config, const PerceptionContext& context) {
   config.validate();
-  if (config.traversability == "gt") return makeGtTraversability(context);
-  if (config.traversability == "geometric")
-    return makeGeometricTraversability(config.classical.traversability, context.camera, context.intrinsics);
-  if (config.traversability == "dnn") return makeClipTraversability(config.dnn.clip);
-  fail("perception.traversability = '{}': back-end not built into this tango", config.traversability);
+  switch (config.traversability) {
+    case TraversabilityBackend::kGt: return makeGtTraversability(context);
+    case TraversabilityBackend::kGeometric:
+      return makeGeometricTraversability(config.classical.traversability, context.camera, context.intrinsics);
+    case TraversabilityBackend::kDnn: return makeClipTraversability(config.dnn.clip);
+  }
+  fail("perception.traversability = {}: not a back-end", static_cast<int>(config.traversability));
 }
 
 bool placeRecognitionAvailable(const PerceptionConfig& config,
                                const std::vector<std::shared_ptr<const FrameFeatures>>& features) {
-  if (config.place != "vlad") return config.place == "dnn";
+  if (config.place != PlaceBackend::kVlad) return config.place == PlaceBackend::kDnn;
   long rows = 0;
   for (const auto& f : features) {
     if (f == nullptr || f->localDescriptors() == nullptr) return false;
@@ -98,7 +124,7 @@ bool placeRecognitionAvailable(const PerceptionConfig& config,
 cv::Mat trainPlaceVocabulary(const PerceptionConfig& config,
                              const std::vector<std::shared_ptr<const FrameFeatures>>& features) {
   config.validate();
-  if (config.place != "vlad") return {};
+  if (config.place != PlaceBackend::kVlad) return {};
   std::vector<cv::Mat> inputs;
   inputs.reserve(features.size());
   for (const auto& f : features) {
@@ -112,9 +138,9 @@ cv::Mat trainPlaceVocabulary(const PerceptionConfig& config,
 std::unique_ptr<PlaceDescriber> makePlaceDescriber(const PerceptionConfig& config, const PerceptionContext&,
                                                    const cv::Mat& vocabulary) {
   config.validate();
-  if (config.place == "vlad") return makeVladDescriber(vocabulary);
-  if (config.place == "dnn") return makeOnnxGlobalDescriber(config.dnn.global_descriptor);
-  fail("perception.place = '{}': no place recognition back-end to make", config.place);
+  if (config.place == PlaceBackend::kVlad) return makeVladDescriber(vocabulary);
+  if (config.place == PlaceBackend::kDnn) return makeOnnxGlobalDescriber(config.dnn.global_descriptor);
+  fail("perception.place = {}: no place recognition back-end to make", enumName(config.place));
 }
 
 }  // namespace tango::perception

@@ -23,20 +23,10 @@ double cornerTurn(const Vec3d& a, const Vec3d& b, const Vec3d& c) {
 
 }  // namespace
 
-Difficulty parseDifficulty(const std::string& name) {
-  if (name == "easy") return Difficulty::kEasy;
-  if (name == "hard") return Difficulty::kHard;
-  if (name == "full") return Difficulty::kFull;
-  fail("difficulty '{}': expected easy, hard or full", name);
-}
-
-const char* difficultyName(Difficulty difficulty) {
-  switch (difficulty) {
-    case Difficulty::kEasy: return "easy";
-    case Difficulty::kHard: return "hard";
-    case Difficulty::kFull: return "full";
-  }
-  return "?";
+const EnumNames<Difficulty>& enumNames(Difficulty) {
+  static const EnumNames<Difficulty> k("difficulty",
+                                       {{Difficulty::kEasy, "easy"}, {Difficulty::kHard, "hard"}, {Difficulty::kFull, "full"}});
+  return k;
 }
 
 void EpisodeConfig::validate(const ConfigKey& key) const {
@@ -115,10 +105,10 @@ void Episode::validate() const {
             "episode '{}': geodesic distance of pose {} = {}: expected finite and >= 0", id, i, teach_geodesic_m[i]);
   for (Difficulty d : {Difficulty::kEasy, Difficulty::kHard, Difficulty::kFull}) {
     const StartState& s = start(d);
-    require(s.index >= 0 && s.index < n, "episode '{}': {} start index {}: expected in [0, {}]", id, difficultyName(d),
+    require(s.index >= 0 && s.index < n, "episode '{}': {} start index {}: expected in [0, {}]", id, enumName(d),
             s.index, n - 1);
     require(std::isfinite(s.geodesic_m) && s.geodesic_m >= 0.0,
-            "episode '{}': {} start distance {}: expected finite and >= 0", id, difficultyName(d), s.geodesic_m);
+            "episode '{}': {} start distance {}: expected finite and >= 0", id, enumName(d), s.geodesic_m);
   }
   require(goal_position.allFinite() && goal_object_center.allFinite(), "episode '{}': goal is not finite", id);
   require((goal_position - teach_poses.back().position).norm() < 1e-9,

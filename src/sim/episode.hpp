@@ -14,18 +14,12 @@
 #include "core/camera.hpp"
 #include "core/config_key.hpp"
 #include "core/geometry.hpp"
+#include "sim/difficulty.hpp"
 #include "sim/house_generator.hpp"
 #include "sim/mesh_import.hpp"
 #include "sim/navmesh.hpp"
 
 namespace tango::sim {
-
-// Start difficulty (docs/reference.md §3.5): the teach pose closest to 3 m (easy) or 5 m (hard)
-// geodesic from the goal, or the teach start (full).
-enum class Difficulty { kEasy, kHard, kFull };
-// "easy" | "hard" | "full"; tango::Error naming the value otherwise.
-Difficulty parseDifficulty(const std::string& name);
-const char* difficultyName(Difficulty difficulty);
 
 struct EpisodeConfig {
   double step_max_m = 0.25;             // longest forward move of a teach run

@@ -56,9 +56,13 @@ bool isGeneratedName(const std::string& name, const fs::path& file) {
 
 }  // namespace
 
+const EnumNames<UpAxis>& enumNames(UpAxis) {
+  static const EnumNames<UpAxis> k("up axis", {{UpAxis::kY, "y"}, {UpAxis::kZ, "z"}});
+  return k;
+}
+
 void MeshImportOptions::validate(const ConfigKey& key) const {
   require(std::isfinite(unit_scale) && unit_scale > 0.0, "{} = {}: expected > 0", key("unit_scale"), unit_scale);
-  require(up_axis == "y" || up_axis == "z", "{} = '{}': expected y or z", key("up_axis"), up_axis);
   require(std::isfinite(timeout_s) && timeout_s >= 0.0, "{} = {}: expected >= 0 (0 = from the file size)",
           key("timeout_s"), timeout_s);
   require(max_memory_mb >= 64 && max_memory_mb <= (1 << 24), "{} = {}: expected 64..16777216", key("max_memory_mb"),

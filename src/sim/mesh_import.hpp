@@ -36,14 +36,21 @@
 #include <vector>
 
 #include "core/config_key.hpp"
+#include "core/enum_names.hpp"
 #include "sim/scene.hpp"
 
 namespace tango::sim {
 
+// A mesh file's up axis. Collada files declare theirs and assimp applies it: keep y.
+enum class UpAxis {
+  kY,  // glTF, OBJ
+  kZ,  // rotated to y-up
+};
+const EnumNames<UpAxis>& enumNames(UpAxis);
+
 struct MeshImportOptions {
   double unit_scale = 1.0;              // metres per file unit
-  std::string up_axis = "y";            // file's up axis: "y" (glTF, OBJ) or "z" (rotated to y-up);
-                                        // Collada files declare theirs and assimp applies it: keep "y"
+  UpAxis up_axis = UpAxis::kY;          // the file's up axis
   bool triangulate = true;              // split polygons into triangles (else polygons are an error)
   bool join_identical_vertices = true;  // merge vertices equal in position, colour and uv
   std::string category_file;            // JSON name → category; "" = <file>.categories.json if present
@@ -59,7 +66,7 @@ struct MeshImportOptions {
   template <class V>
   void visit(V&& v) {
     v("unit_scale", unit_scale, "metres per file unit");
-    v("up_axis", up_axis, "up axis of the file: y or z (z-up files are rotated to y-up)");
+    v("up_axis", up_axis, "up axis of the file (z-up files are rotated to y-up)");
     v("triangulate", triangulate, "split polygons into triangles");
     v("join_identical_vertices", join_identical_vertices, "merge identical vertices");
     v("category_file", category_file, "JSON side file name -> category; empty = <file>.categories.json if present");

@@ -186,7 +186,7 @@ class Flattener {
   Vec3f toWorld(const aiMatrix4x4& world, const aiVector3D& p) const {
     const aiVector3D w = world * p;
     Vec3f v(w.x, w.y, w.z);
-    if (options_.up_axis == "z") v = Vec3f(v.x(), v.z(), -v.y());  // z-up → y-up: rotate -90° about x
+    if (options_.up_axis == UpAxis::kZ) v = Vec3f(v.x(), v.z(), -v.y());  // z-up → y-up: rotate -90° about x
     return v * static_cast<float>(options_.unit_scale);
   }
 

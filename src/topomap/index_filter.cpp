@@ -129,7 +129,7 @@ std::vector<double> motionKernel(const LocalizerConfig& c) {
 std::unique_ptr<IndexFilter> makeIndexFilter(const LocalizerConfig& config, int images) {
   config.validate();
   require(images >= 1, "index filter: {} images: expected >= 1", images);
-  if (config.filter == "vote") return std::make_unique<VoteFilter>(config.history_size, images);
+  if (config.filter == IndexFilterKind::kVote) return std::make_unique<VoteFilter>(config.history_size, images);
   return std::make_unique<BayesFilter>(config, images);
 }
 

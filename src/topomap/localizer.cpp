@@ -7,6 +7,18 @@
 
 namespace tango::topomap {
 
+const EnumNames<IndexFilterKind>& enumNames(IndexFilterKind) {
+  static const EnumNames<IndexFilterKind> k("localizer filter",
+                                            {{IndexFilterKind::kBayes, "bayes"}, {IndexFilterKind::kVote, "vote"}});
+  return k;
+}
+
+const EnumNames<FilterEvidence>& enumNames(FilterEvidence) {
+  static const EnumNames<FilterEvidence> k("localizer evidence",
+                                           {{FilterEvidence::kVotes, "votes"}, {FilterEvidence::kSegments, "segments"}});
+  return k;
+}
+
 void LocalizerConfig::validate(const ConfigKey& key) const {
   require(loc_radius >= 1, "{} = {}: expected >= 1", key("loc_radius"), loc_radius);
   require(reloc_rad_add >= 0, "{} = {}: expected >= 0", key("reloc_rad_add"), reloc_rad_add);
@@ -17,8 +29,6 @@ void LocalizerConfig::validate(const ConfigKey& key) const {
   require(place_candidates >= 0 && place_candidates <= 1000, "{} = {}: expected in [0, 1000]", key("place_candidates"),
           place_candidates);
   require(place_min_matches >= 1, "{} = {}: expected >= 1", key("place_min_matches"), place_min_matches);
-  requireOneOf(key("filter"), filter, {"bayes", "vote"});
-  requireOneOf(key("evidence"), evidence, {"segments", "votes"});
   require(history_size >= 1, "{} = {}: expected >= 1", key("history_size"), history_size);
   require(motion_backward_images >= 0 && motion_backward_images <= 100,
           "{} = {}: expected in [0, 100]", key("motion_backward_images"), motion_backward_images);
@@ -222,7 +232,7 @@ LocalizeResult Localizer::localize(const Observation& obs, const perception::Fra
   }
   started_ = true;
   // The filter's evidence per image: matched segments, or their votes (bayes, evidence = votes).
-  const bool votes = config_.filter == "bayes" && config_.evidence == "votes";
+  const bool votes = config_.filter == IndexFilterKind::kBayes && config_.evidence == FilterEvidence::kVotes;
   std::fill(counts_.begin(), counts_.end(), 0);
   for (std::size_t k = 0; k < s.matches.size(); ++k) counts_[s.match_image[k]] += votes ? s.match_votes[k] : 1;
   result.image = filter_->step(counts_);

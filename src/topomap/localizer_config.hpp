@@ -2,11 +2,23 @@
 // Settings of the localiser (localizer.hpp) and its temporal filter over the teach index
 // (index_filter.hpp). Defaults: the reference's window (docs/reference.md §8.1) and what
 // docs/topomap.md measures for place recognition and the filter.
-#include <string>
-
 #include "core/config_key.hpp"
+#include "core/enum_names.hpp"
 
 namespace tango::topomap {
+
+// The temporal filter over the teach index (index_filter.hpp).
+enum class IndexFilterKind {
+  kBayes,  // a belief over the teach images with a motion prior
+  kVote,   // the reference's mode over the last history_size matched images
+};
+// What one image's matches weigh in the bayes filter.
+enum class FilterEvidence {
+  kVotes,     // the keypoint matches its matched segments share
+  kSegments,  // the matched query segments (images behind see them all, so it lags)
+};
+const EnumNames<IndexFilterKind>& enumNames(IndexFilterKind);
+const EnumNames<FilterEvidence>& enumNames(FilterEvidence);
 
 struct LocalizerConfig {
   int loc_radius = 4;       // window diameter = 2·loc_radius images (docs/reference.md §8.1)
@@ -20,13 +32,12 @@ struct LocalizerConfig {
   int place_candidates = 5;     // images verified per global search (0 = place recognition off)
   int place_min_matches = 2;    // a candidate is verified with at least this many segment matches
   // Temporal filter over the teach index (index_filter.hpp).
-  std::string filter = "bayes";    // bayes | vote (the reference's mode over history_size steps)
+  IndexFilterKind filter = IndexFilterKind::kBayes;
   int motion_backward_images = 1;  // bayes: the estimate may move back this many images per step
   int motion_forward_images = 2;   // bayes: ... and forward this many
   double motion_stay = 0.7;        // bayes: probability of staying at the same image in one step
   double motion_backward = 0.1;    // bayes: probability of moving back (forward gets the rest)
-  std::string evidence = "votes";  // bayes: what an image's matches weigh: votes (their shared keypoint matches) |
-                                   // segments (matched query segments; images behind see them all, so it lags)
+  FilterEvidence evidence = FilterEvidence::kVotes;  // bayes: what an image's matches weigh
   double match_weight = 0.1;       // bayes: log-likelihood added per vote (or per matched segment)
   double uniform_mixing = 0.01;    // bayes: belief mixed with uniform each step (recovers from a wrong peak)
   void validate(const ConfigKey& key = {}) const;
@@ -40,12 +51,12 @@ struct LocalizerConfig {
     v("history_size", history_size, "vote filter: steps of matched nodes voting for the image");
     v("place_candidates", place_candidates, "map images verified per place-recognition search (0 = off)");
     v("place_min_matches", place_min_matches, "segment matches that verify a place candidate");
-    v("filter", filter, "temporal filter over the teach index: bayes | vote");
+    v("filter", filter, "temporal filter over the teach index (vote: the reference's mode over history_size steps)");
     v("motion_backward_images", motion_backward_images, "bayes: largest move back per step, images");
     v("motion_forward_images", motion_forward_images, "bayes: largest move forward per step, images");
     v("motion_stay", motion_stay, "bayes: probability of staying at the image");
     v("motion_backward", motion_backward, "bayes: probability of moving back");
-    v("evidence", evidence, "bayes: segments | votes (shared keypoint matches) weigh an image's matches");
+    v("evidence", evidence, "bayes: what weighs an image's matches: votes (their shared keypoint matches) or segments (matched query segments)");
     v("match_weight", match_weight, "bayes: log-likelihood per matched segment (or vote)");
     v("uniform_mixing", uniform_mixing, "bayes: uniform share mixed into the belief per step");
   }

@@ -250,8 +250,8 @@ TopoMap loadMapUnchecked(const fs::path& dir) {
   r.config(meta, "camera", "camera", map.meta.camera, /*complete=*/true);
   r.config(meta, "perception", "perception", map.meta.perception);
   // Version 1 predates perception.place: its classical and dnn maps get vlad, as those presets now do.
-  if (version == 1 && !meta.at("perception").contains("place") && map.meta.perception.matcher != "gt") {
-    map.meta.perception.place = "vlad";
+  if (version == 1 && !meta.at("perception").contains("place") && map.meta.perception.matcher != perception::Backend::kGt) {
+    map.meta.perception.place = perception::PlaceBackend::kVlad;
     map.meta.perception.validate();
   }
   map.meta.window = r.integerIn(meta, "window", "window", 1, 1000);

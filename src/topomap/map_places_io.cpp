@@ -25,7 +25,7 @@ cv::Mat readMatrix(const std::function<std::string(const std::string&)>& read, c
 
 json savePlaces(const PlaceData& places, const std::function<void(const std::string&, const std::string&)>& put) {
   if (places.empty()) return nullptr;
-  json j = {{"kind", places.kind}, {"dims", places.descriptors.cols}};
+  json j = {{"kind", enumName(places.kind)}, {"dims", places.descriptors.cols}};
   put(kDescriptors, encodeNpy(places.descriptors));
   if (!places.vocabulary.empty()) {
     put(kVocabulary, encodeNpy(places.vocabulary));
@@ -38,14 +38,17 @@ PlaceData loadPlaces(const json& j, const std::function<std::string(const std::s
   PlaceData places;
   if (j.is_null()) return places;
   require(j.is_object(), "map.json places: expected an object or null");
-  places.kind = j.at("kind").get<std::string>();
-  requireOneOf("map.json places.kind", places.kind, {"vlad", "dnn"});
+  const std::string kind = j.at("kind").get<std::string>();
+  const auto parsed = enumNames(perception::PlaceBackend{}).tryParse(kind);
+  require(parsed && *parsed != perception::PlaceBackend::kNone, "map.json places.kind = '{}': expected vlad or dnn",
+          kind);
+  places.kind = *parsed;
   const int dims = j.at("dims").get<int>();
   places.descriptors = readMatrix(read, kDescriptors);
   require(places.descriptors.rows == image_count && places.descriptors.cols == dims,
           "'{}' is {} x {}: map.json says {} images x {} dims", kDescriptors, places.descriptors.rows,
           places.descriptors.cols, image_count, dims);
-  if (places.kind == "vlad") {
+  if (places.kind == perception::PlaceBackend::kVlad) {
     const int words = j.at("words").get<int>();
     places.vocabulary = readMatrix(read, kVocabulary);
     require(places.vocabulary.rows == words && words * places.vocabulary.cols == dims,

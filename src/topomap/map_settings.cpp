@@ -4,7 +4,7 @@
 
 namespace tango::topomap {
 
-MapSettings loadMapSettings(const std::string& preset, const std::string& path,
+MapSettings loadMapSettings(perception::Backend preset, const std::string& path,
                             const std::vector<std::string>& overrides) {
   MapSettings settings;
   settings.perception = perception::perceptionPreset(preset);

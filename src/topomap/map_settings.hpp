@@ -24,9 +24,9 @@ struct MapSettings {
   }
 };
 
-// The preset ("gt", "classical", "dnn"), then `path` (YAML, empty = none), then
-// `overrides` ("key=value"). tango::Error naming the bad key or value.
-MapSettings loadMapSettings(const std::string& preset, const std::string& path,
+// The preset, then `path` (YAML, empty = none), then `overrides` ("key=value").
+// tango::Error naming the bad key or value.
+MapSettings loadMapSettings(perception::Backend preset, const std::string& path,
                             const std::vector<std::string>& overrides);
 
 }  // namespace tango::topomap

@@ -22,7 +22,7 @@ PlaceData describeMapPlaces(const TopoMap& map,
   for (const auto& f : features) require(f != nullptr, "place descriptors: missing map image features");
   PlaceData out;
   if (features.empty() || !perception::placeRecognitionAvailable(pc, features)) return out;
-  require(pc.place != "dnn" || static_cast<int>(rgb.size()) == map.imageCount(),
+  require(pc.place != perception::PlaceBackend::kDnn || static_cast<int>(rgb.size()) == map.imageCount(),
           "place descriptors: perception.place = dnn needs the {} map images, has {}", map.imageCount(), rgb.size());
   out.kind = pc.place;
   out.vocabulary = perception::trainPlaceVocabulary(pc, features);

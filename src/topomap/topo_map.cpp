@@ -37,13 +37,12 @@ void TopoMap::validate() const {
   require(!meta.goal_node || (*meta.goal_node >= 0 && *meta.goal_node < graph.nodeCount()),
           "map: goal node {} outside 0..{}", meta.goal_node.value_or(-1), graph.nodeCount() - 1);
   if (!places.empty()) {
-    require(places.kind == "vlad" || places.kind == "dnn", "map: place descriptors of kind '{}': expected vlad or dnn",
-            places.kind);
+    require(places.kind != perception::PlaceBackend::kNone, "map: place descriptors of kind none: expected vlad or dnn");
     require(places.descriptors.type() == CV_32FC1 && places.descriptors.rows == imageCount(),
             "map: {} place descriptor rows for {} images: expected one CV_32F row per image", places.descriptors.rows,
             imageCount());
     require(cv::checkRange(places.descriptors), "map: place descriptors have non-finite values");
-    require(places.kind != "vlad" || (places.vocabulary.type() == CV_32FC1 && !places.vocabulary.empty() &&
+    require(places.kind != perception::PlaceBackend::kVlad || (places.vocabulary.type() == CV_32FC1 && !places.vocabulary.empty() &&
                                       places.descriptors.cols == places.vocabulary.rows * places.vocabulary.cols),
             "map: vlad place descriptors of {} values need a words x D vocabulary with words·D = {}",
             places.descriptors.cols, places.descriptors.cols);

@@ -26,7 +26,7 @@ struct MapMetadata {
 // version 2). Empty when the map was built without (perception.place = none, gt matcher)
 // or read from a version-1 map: the localiser then computes them from the map images.
 struct PlaceData {
-  std::string kind;      // perception.place that made them: vlad | dnn ("" = none)
+  perception::PlaceBackend kind = perception::PlaceBackend::kNone;  // perception.place that made them
   cv::Mat vocabulary;    // vlad: words x D CV_32F (trained on this map's images); else empty
   cv::Mat descriptors;   // image_count x dims CV_32F, one unit (or zero) row per image; empty = none
   bool empty() const { return descriptors.empty(); }

@@ -47,7 +47,7 @@ TEST(MapCommand, BuildsAMapAndDrawsIt) {
   const topomap::TopoMap map = topomap::loadMap(dir / "map");
   EXPECT_EQ(map.imageCount(), 12);
   EXPECT_TRUE(map.meta.goal_node.has_value());
-  EXPECT_EQ(map.meta.perception.segmenter, "gt");
+  EXPECT_EQ(map.meta.perception.segmenter, perception::Backend::kGt);
   ASSERT_EQ(run("map show " + (dir / "map").string() + " --out " + (dir / "map.png").string(), out),
             0)
       << out;
@@ -105,7 +105,7 @@ TEST(MapCommand, BuildsFromOwnImagesInNaturalOrder) {
   ASSERT_EQ(map.imageCount(), 12);
   EXPECT_EQ(map.meta.camera.width, 200);
   EXPECT_NEAR(map.meta.camera.hfov_deg, 90.0, 1e-9);  // fx = W/2
-  EXPECT_EQ(map.meta.perception.segmenter, "classical");
+  EXPECT_EQ(map.meta.perception.segmenter, perception::Backend::kClassical);
   // Image 10 of the map is frame_10.png, not frame_2.png (what a plain string sort would give).
   const cv::Mat frame10 = readImage(dir / "rgb" / "frame_10.png");
   cv::Mat map10;

@@ -44,7 +44,9 @@ TEST(NavigateReplay, FramesAlongTheEvalAgentsPathReachArrived) {
   config.success_distance_m = 0.5;  // drive close to the goal, as a robot asked to arrive would
   eval::EpisodeRunner runner(world, episode, teach, config);
   eval::RunTrace trace;
-  const eval::EpisodeResult result = runner.run({episode.id, "tango", "gt-metric", "easy", "teach", 300}, &trace);
+  const eval::EpisodeResult result = runner.run({episode.id, nav::ControllerKind::kTango, nav::GoalSourceKind::kGtMetric, sim::Difficulty::kEasy,
+                                                       eval::GoalKind::kTeach, 300},
+                                                      &trace);
   ASSERT_TRUE(result.success()) << result.error << " after " << result.steps << " steps, " << result.final_geodesic_m
                                << " m from the goal (started " << result.start_geodesic_m << " m)";
 

@@ -21,11 +21,13 @@ const EnumNames<Mode>& enumNames(Mode) {
 struct WithMode {
   Mode mode = Mode::kSafe;
   int level = 1;
+  std::vector<Mode> modes{Mode::kFast, Mode::kOff};
   void validate() const {}
   template <class V>
   void visit(V&& v) {
     v("mode", mode, "how to run");
     v("level", level, "a number");
+    v("modes", modes, "modes to try");
   }
 };
 
@@ -72,6 +74,32 @@ TEST(EnumNames, ConfigFieldsGoThroughTheTable) {
   }
   EXPECT_THROW(loadYamlText(c, "mode: [fast]\n"), Error);  // not a scalar
   EXPECT_EQ(c.mode, Mode::kSafe);                          // a failed load left the field alone
+}
+
+TEST(EnumNames, ListFieldsAreListsOfNames) {
+  WithMode c;
+  // The doc comment lists the names from the table (never the aliases).
+  EXPECT_NE(configToYaml(c).find("modes: [fast, off]  # modes to try [fast | safe | off]"), std::string::npos)
+      << configToYaml(c);
+  EXPECT_NE(configToYaml(c).find("mode: safe  # how to run [fast | safe | off]"), std::string::npos);
+  applyOverrides(c, {"modes=[careful, fast]"});
+  EXPECT_EQ(c.modes, (std::vector<Mode>{Mode::kSafe, Mode::kFast}));
+  EXPECT_EQ(toJson(fieldsOf(c)).at("modes"), nlohmann::json({"safe", "fast"}));
+  WithMode back;
+  applyJson(fieldsOf(back), toJson(fieldsOf(c)), "json");
+  EXPECT_EQ(back.modes, c.modes);
+  loadYamlText(back, "modes: []\n");  // an empty list is the struct's to refuse (validate)
+  EXPECT_TRUE(back.modes.empty());
+  try {
+    applyOverrides(c, {"modes=[fast, turbo]"});
+    FAIL() << "expected tango::Error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(),
+                 "override 'modes=[fast, turbo]': 'modes' = 'turbo': expected one of fast, safe, off, careful");
+  }
+  EXPECT_EQ(c.modes, (std::vector<Mode>{Mode::kSafe, Mode::kFast}));  // unchanged by the failed override
+  EXPECT_THROW(applyOverrides(c, {"modes=fast"}), Error);             // a name, not a list
+  EXPECT_THROW(applyOverrides(c, {"modes=[[fast]]"}), Error);         // a list of lists
 }
 
 }  // namespace

@@ -22,7 +22,7 @@ TEST(BenchmarkPin, SuccessCountsPerControllerAndGoalSource) {
   std::map<std::string, int> successes, runs;
   std::map<std::string, EpisodeResult> by_run;
   for (const auto& r : readResults(dir / "ev/results.jsonl")) {
-    const std::string group = r.key.goal_source + "/" + r.key.controller;
+    const std::string group = enumName(r.key.goal_source) + "/" + enumName(r.key.controller);
     successes[group] += r.success() ? 1 : 0;
     ++runs[group];
     by_run[group + "/" + r.key.episode_id] = r;
@@ -47,7 +47,8 @@ TEST(BenchmarkPin, SuccessCountsPerControllerAndGoalSource) {
   const auto groups = groupResults(readResults(dir / "ev/results.jsonl"));
   double robohop_spl = 0, tango_spl = 0;
   for (const auto& g : groups)
-    if (g.goal_source == "gt-metric") (g.controller == "tango" ? tango_spl : robohop_spl) = g.mean_spl;
+    if (g.goal_source == nav::GoalSourceKind::kGtMetric)
+      (g.controller == nav::ControllerKind::kTango ? tango_spl : robohop_spl) = g.mean_spl;
   EXPECT_GT(robohop_spl, 0.95);
   EXPECT_LT(tango_spl, robohop_spl - 0.1);
 }

@@ -31,7 +31,7 @@ TEST(ErrorRetry, ErrorRowsAreRunAgainOnResume) {
   fs::copy_file(dir / "full" / kOutputMarker, dir / "cut" / kOutputMarker);  // tango's own results folder
   std::string text;
   for (auto r : readResults(dir / "full/results.jsonl")) {
-    if (r.key.controller == "robohop") {
+    if (r.key.controller == nav::ControllerKind::kRoboHop) {
       r.outcome = Outcome::kError;
       r.error = "perception.dnn.fastsam.model 'x.onnx' cannot be read";
     }
@@ -50,9 +50,9 @@ TEST(ErrorRetry, DropsOnlyErrorLines) {
   const auto dir = test::tempDir("drop");
   EXPECT_EQ(dropErrorRuns(dir / "none.jsonl"), 0);
   EpisodeResult ok, bad;
-  ok.key = {"e1", "tango", "gt-metric", "easy", "teach", 30};
+  ok.key = test::runKey("e1", "tango", "gt-metric", "easy", "teach", 30);
   ok.outcome = Outcome::kSuccess;
-  bad.key = {"e2", "tango", "gt-metric", "easy", "teach", 30};
+  bad.key = test::runKey("e2", "tango", "gt-metric", "easy", "teach", 30);
   test::writeBytes(dir / "r.jsonl", toJson(ok).dump() + "\n" + toJson(bad).dump() + "\n");
   EXPECT_EQ(dropErrorRuns(dir / "r.jsonl"), 1);
   const auto left = readResults(dir / "r.jsonl");

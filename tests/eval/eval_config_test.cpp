@@ -21,8 +21,8 @@ TEST(EvalConfig, ShippedPaperConfigLoads) {
 
 TEST(EvalConfig, PresetDecidesPerceptionDefaultsThatKeysEdit) {
   const EvalConfig c = loadEvalConfig("", {"perception_preset=gt", "perception.traversability=geometric"});
-  EXPECT_EQ(c.perception.segmenter, "gt");
-  EXPECT_EQ(c.perception.traversability, "geometric");
+  EXPECT_EQ(c.perception.segmenter, perception::Backend::kGt);
+  EXPECT_EQ(c.perception.traversability, perception::TraversabilityBackend::kGeometric);
   EXPECT_THROW(loadEvalConfig("", {"perception_preset=magic"}), Error);
 }
 

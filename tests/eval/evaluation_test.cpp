@@ -66,8 +66,8 @@ TEST(Evaluation, ResumeAfterInterruptionMatchesUninterrupted) {
 TEST(Evaluation, RefusesToMixConfigurations) {
   const auto dir = test::tempDir("mix");
   EvalConfig c = smallConfig();
-  c.controllers = {"robohop"};
-  c.goal_sources = {"gt-metric"};
+  c.controllers = {nav::ControllerKind::kRoboHop};
+  c.goal_sources = {nav::GoalSourceKind::kGtMetric};
   evaluateDataset(dataset(), dir, c, false);
   c.success_distance_m = 0.5;
   EXPECT_THROW(evaluateDataset(dataset(), dir, c, false), Error);
@@ -77,8 +77,8 @@ using test::errorOf;
 
 EvalConfig tinyConfig() {
   EvalConfig c = smallConfig();
-  c.controllers = {"robohop"};
-  c.goal_sources = {"gt-metric"};
+  c.controllers = {nav::ControllerKind::kRoboHop};
+  c.goal_sources = {nav::GoalSourceKind::kGtMetric};
   c.max_steps = 5;
   c.threads = 1;
   return c;
@@ -122,7 +122,7 @@ TEST(Evaluation, ResumedEvaluationRecordsTheSameEpisodes) {
   const auto dir = test::tempDir("record");
   EvalConfig c = tinyConfig();
   c.record_episodes = 1;
-  c.difficulties = {"easy", "hard"};  // two runs per episode
+  c.difficulties = {sim::Difficulty::kEasy, sim::Difficulty::kHard};  // two runs per episode
   evaluateDataset(dataset(), dir / "full", c, false);
   evaluateDataset(dataset(), dir / "cut", c, false, /*stop_after=*/2);  // the first episode, complete
   evaluateDataset(dataset(), dir / "cut", c, false);
@@ -158,15 +158,15 @@ TEST(Evaluation, ResumingRemovesTemporariesOfKilledRuns) {
 TEST(Evaluation, UnknownStartNoGtRunsRecordIt) {
   const auto dir = test::tempDir("unknown_start");
   EvalConfig c = smallConfig();
-  c.controllers = {"tango"};
-  c.goal_sources = {"no-gt"};
+  c.controllers = {nav::ControllerKind::kTango};
+  c.goal_sources = {nav::GoalSourceKind::kTopological};
   c.max_steps = 20;  // bookkeeping: the localiser starts without the teach image and the result says so
   c.start_image = StartImage::kUnknown;
   evaluateDataset(dataset(), dir, c, false);
   const auto results = readResults(dir / "results.jsonl");
   ASSERT_EQ(results.size(), 2u);
   for (const auto& r : results) {
-    EXPECT_EQ(r.start_image, "unknown");
+    EXPECT_EQ(r.start_image, StartImage::kUnknown);
     EXPECT_NE(r.outcome, Outcome::kError) << r.error;
   }
   c.start_image = StartImage::kKnown;  // another configuration: refused in the same folder
@@ -197,8 +197,8 @@ TEST(Evaluation, RecordsFailuresAndChosenEpisodes) {
   int failed = 0;
   for (const auto& r : readResults(dir / "failures/results.jsonl")) {
     const fs::path rec = dir / "failures/recordings" / r.key.episode_id /
-                         fmt::format("{}_{}_{}_{}_{}", r.key.controller, r.key.goal_source, r.key.difficulty,
-                                     r.key.goals, r.key.max_steps);
+                         fmt::format("{}_{}_{}_{}_{}", enumName(r.key.controller), enumName(r.key.goal_source),
+                                     enumName(r.key.difficulty), enumName(r.key.goals), r.key.max_steps);
     EXPECT_EQ(fs::exists(rec / "episode.mp4"), !r.success()) << rec;
     if (!r.success()) {
       EXPECT_TRUE(fs::exists(rec / "frames/0000.png")) << rec;
@@ -225,7 +225,7 @@ TEST(Evaluation, RecordsFailuresAndChosenEpisodes) {
 TEST(Evaluation, TrajectoriesFollowTheRun) {
   const auto dir = test::tempDir("trajectories");
   EvalConfig c = test::shortRunConfig({"gt-metric"}, 30);
-  c.controllers = {"tango"};
+  c.controllers = {nav::ControllerKind::kTango};
   c.trajectories = true;
   evaluateDataset(dataset(), dir / "ev", c, false);
   const auto results = readResults(dir / "ev/results.jsonl");

@@ -15,7 +15,7 @@ TEST(Provenance, ConfigHashIgnoresWhatDoesNotChangeResults) {
   c.threads = 7;
   c.pictures = false;
   c.record_episodes = 3;
-  c.controllers = {"tango"};
+  c.controllers = {nav::ControllerKind::kTango};
   c.max_steps = 250;  // part of every run key instead
   EXPECT_EQ(resultConfigHash(c), resultConfigHash(base));
   EvalConfig changed = base;
@@ -26,13 +26,13 @@ TEST(Provenance, ConfigHashIgnoresWhatDoesNotChangeResults) {
 
 TEST(Provenance, BackendsAreResolvedPerGoalSource) {
   const EvalConfig dnn = loadEvalConfig("", {"perception_preset=dnn"});
-  const Backends gt = backendsFor(dnn, "gt-topological");
+  const Backends gt = backendsFor(dnn, nav::GoalSourceKind::kGtTopological);
   EXPECT_EQ(gt, (Backends{"gt", "gt", "sensor", "gt"}));  // the simulator's truth, whatever the preset
-  const Backends no_gt = backendsFor(dnn, "no-gt");
+  const Backends no_gt = backendsFor(dnn, nav::GoalSourceKind::kTopological);
   EXPECT_EQ(no_gt.segmenter, "dnn:" + dnn.perception.dnn.fastsam.model);
   EXPECT_EQ(no_gt.depth, "dnn:" + dnn.perception.dnn.depth_anything.model);
   const EvalConfig classical = loadEvalConfig("", {"perception_preset=classical"});
-  EXPECT_EQ(backendsFor(classical, "no-gt").segmenter, classical.perception.segmenter);
+  EXPECT_EQ(backendsFor(classical, nav::GoalSourceKind::kTopological).segmenter, "classical");
 }
 
 TEST(Provenance, DatasetHashFollowsTheIndexFile) {

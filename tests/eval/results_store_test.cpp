@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "core/error.hpp"
+#include "results_test_util.hpp"
 #include "eval/report.hpp"
 #include "test_util.hpp"
 
@@ -15,8 +16,7 @@ namespace {
 EpisodeResult makeResult(const std::string& episode, const std::string& controller, const std::string& difficulty,
                          bool success, double spl_value) {
   EpisodeResult r;
-  r.key = {episode, controller, "gt-metric", difficulty, "teach", 500};
-  r.perception = "gt";
+  r.key = test::runKey(episode, controller, "gt-metric", difficulty, "teach", 500);
   r.outcome = success ? Outcome::kSuccess : Outcome::kExceededSteps;
   r.steps = success ? 120 : 500;
   r.start_geodesic_m = 3.0;
@@ -96,7 +96,7 @@ TEST(Report, TableOneCountsAndPercentages) {
   const auto groups = groupResults(rs);
   ASSERT_EQ(groups.size(), 2u);
   // robohop sorts before tango, as in the paper's table.
-  EXPECT_EQ(groups[0].controller, "robohop");
+  EXPECT_EQ(groups[0].controller, nav::ControllerKind::kRoboHop);
   EXPECT_EQ(groups[1].episodes, 3);
   EXPECT_EQ(groups[1].successes, 2);
   EXPECT_NEAR(groups[1].success_pct, 66.667, 1e-3);

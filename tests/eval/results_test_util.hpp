@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "eval/episode_result.hpp"
 #include "eval/eval_config.hpp"
 #include "eval/results_store.hpp"
 #include "sim/dataset_maker.hpp"
@@ -25,13 +26,20 @@ inline std::filesystem::path makeSmallDataset(const std::string& name, int house
   return d;
 }
 
+// A run key by the names results.jsonl uses.
+inline eval::RunKey runKey(const std::string& episode, const std::string& controller, const std::string& goal_source,
+                           const std::string& difficulty, const std::string& goals, int max_steps) {
+  return {episode, parseEnum<nav::ControllerKind>(controller), parseEnum<nav::GoalSourceKind>(goal_source),
+          parseEnum<sim::Difficulty>(difficulty), parseEnum<eval::GoalKind>(goals), max_steps};
+}
+
 // robohop and tango from easy starts with `goal_sources`, `max_steps` steps, no pictures:
 // short runs for tests of bookkeeping, not navigation skill.
-inline eval::EvalConfig shortRunConfig(std::vector<std::string> goal_sources, int max_steps) {
+inline eval::EvalConfig shortRunConfig(const std::vector<std::string>& goal_sources, int max_steps) {
   eval::EvalConfig c = eval::loadEvalConfig("", {});
-  c.controllers = {"robohop", "tango"};
-  c.goal_sources = std::move(goal_sources);
-  c.difficulties = {"easy"};
+  c.controllers = {nav::ControllerKind::kRoboHop, nav::ControllerKind::kTango};
+  c.goal_sources = parseEnums<nav::GoalSourceKind>(goal_sources);
+  c.difficulties = {sim::Difficulty::kEasy};
   c.max_steps = max_steps;
   c.pictures = false;
   return c;

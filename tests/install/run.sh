@@ -20,8 +20,12 @@ step "install into $prefix"
 cmake --install "$build" --prefix "$prefix" > "$work"/install.log
 (cd "$prefix" && find . -maxdepth 3 -not -path './include/tango/*/*' | sort | sed 's|^\./||')
 
+# The compiler that built tango (a sanitizer build's libraries need clang's runtime).
+cxx=$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build"/CMakeCache.txt)
+cxx=${cxx:-c++}
+
 step "consumer: find_package(tango REQUIRED COMPONENTS control)"
-cmake -S "$source_dir"/tests/install -B "$work"/consumer -DCMAKE_PREFIX_PATH="$prefix" \
+cmake -S "$source_dir"/tests/install -B "$work"/consumer -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_COMPILER="$cxx" \
   --no-warn-unused-cli -DCMAKE_BUILD_TYPE=Release -DCMAKE_DISABLE_FIND_PACKAGE_assimp=ON -DCMAKE_DISABLE_FIND_PACKAGE_TBB=ON \
   > "$work"/consumer.log
 cmake --build "$work"/consumer >> "$work"/consumer.log
@@ -30,7 +34,7 @@ cmake --build "$work"/consumer >> "$work"/consumer.log
 step "consumer from pkg-config"
 flags=$(PKG_CONFIG_PATH="$prefix"/lib/pkgconfig pkg-config --cflags --libs tango)
 # -w: OpenCV 4.6's headers warn under C++20 (CMake consumers get them as system headers).
-c++ -std=c++20 -O1 -w "$source_dir"/tests/install/main.cpp -o "$work"/consumer_pc $flags
+"$cxx" -std=c++20 -O1 -w "$source_dir"/tests/install/main.cpp -o "$work"/consumer_pc $flags
 "$work"/consumer_pc
 
 step "installed CLI and Python package"

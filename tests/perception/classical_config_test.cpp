@@ -18,7 +18,7 @@ TEST(ClassicalConfig, EveryFieldSurvivesAYamlRoundTrip) {
   c.segmenter.k = 123.5;
   c.segmenter.max_segments = 17;
   c.segmenter.min_thickness_px = 2.5;
-  c.matcher.feature = "orb";
+  c.matcher.feature = FeatureKind::kOrb;
   c.matcher.min_inliers = 30;
   c.matcher.orb_fast_threshold = 7;
   c.traversability.camera_pitch_deg = -5.0;
@@ -28,7 +28,7 @@ TEST(ClassicalConfig, EveryFieldSurvivesAYamlRoundTrip) {
   ClassicalConfig back;
   loadYamlText(back, yaml);
   EXPECT_EQ(configToYaml(back), yaml);
-  EXPECT_EQ(back.matcher.feature, "orb");
+  EXPECT_EQ(back.matcher.feature, FeatureKind::kOrb);
   EXPECT_EQ(back.traversability.seed, 99u);
 }
 
@@ -39,12 +39,24 @@ TEST(ClassicalConfig, IsThePerceptionConfigClassicalSection) {
   EXPECT_DOUBLE_EQ(p.classical.traversability.tolerance_m, 0.08);
 }
 
+TEST(ClassicalConfig, AnUnknownFeatureNameIsRefusedNamingTheKeyAndTheNames) {
+  PerceptionConfig p;
+  try {
+    applyOverrides(p, {"classical.matcher.feature=akaze"});
+    ADD_FAILURE() << "expected tango::Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'classical.matcher.feature' = 'akaze': expected one of sift, orb"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(p.classical.matcher.feature, FeatureKind::kSift);  // unchanged
+}
+
 TEST(ClassicalConfig, RejectsBadValuesNamingTheKey) {
   const std::vector<std::pair<std::string, std::function<void(ClassicalConfig&)>>> cases = {
       {"classical.segmenter.sigma", [](ClassicalConfig& c) { c.segmenter.sigma = -1; }},
       {"classical.segmenter.min_area_fraction", [](ClassicalConfig& c) { c.segmenter.min_area_fraction = 1.0; }},
       {"classical.segmenter.min_thickness_px", [](ClassicalConfig& c) { c.segmenter.min_thickness_px = -1; }},
-      {"classical.matcher.feature", [](ClassicalConfig& c) { c.matcher.feature = "akaze"; }},
       {"classical.matcher.min_votes", [](ClassicalConfig& c) { c.matcher.min_votes = 0; }},
       {"classical.matcher.min_inlier_ratio", [](ClassicalConfig& c) { c.matcher.min_inlier_ratio = 2; }},
       {"classical.traversability.max_range_m", [](ClassicalConfig& c) { c.traversability.max_range_m = 0; }},

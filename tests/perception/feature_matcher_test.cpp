@@ -64,7 +64,7 @@ double precision(const std::vector<SegmentMatch>& matches, const Segments& sa, c
 TEST(FeatureMatcher, AssociatesTruthRegionsAcrossViews) {
   for (const std::string feature : {"sift", "orb"}) {
     FeatureMatcherConfig config;
-    config.feature = feature;
+    config.feature = parseEnum<FeatureKind>(feature);
     const auto matcher = makeFeatureMatcher(config);
     const Pair p = nearbyPair(11);
     const Segments sa = truthSegments(p.a), sb = truthSegments(p.b);
@@ -149,10 +149,10 @@ TEST(FeatureMatcher, RejectsBadInput) {
   EXPECT_THROW(matcher->match(*f, small, *f, segs, false), Error);
   EXPECT_THROW(matcher->extract(Observation{scene.rgb, {}, {}}, small), Error);
   FeatureMatcherConfig orb;
-  orb.feature = "orb";
+  orb.feature = FeatureKind::kOrb;
   EXPECT_THROW(matchKeypoints(extractKeypoints(scene.rgb, orb), extractKeypoints(scene.rgb, {}), {}), Error);
   for (auto edit : std::vector<void (*)(FeatureMatcherConfig&)>{
-           [](FeatureMatcherConfig& c) { c.feature = "surf"; }, [](FeatureMatcherConfig& c) { c.ratio = 1.5; },
+           [](FeatureMatcherConfig& c) { c.ratio = 1.5; },
            [](FeatureMatcherConfig& c) { c.min_inliers = 3; }, [](FeatureMatcherConfig& c) { c.max_keypoints = 0; },
            [](FeatureMatcherConfig& c) { c.ransac_threshold_px = -1; }}) {
     FeatureMatcherConfig c;

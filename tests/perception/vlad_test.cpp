@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/config.hpp"
 #include "core/error.hpp"
 #include "perception/classical/feature_matcher.hpp"
 #include "perception/classical_fixtures.hpp"
@@ -93,10 +94,9 @@ TEST(Vlad, RejectsFeaturesWithoutLocalDescriptorsAndWrongWidths) {
   EXPECT_FALSE(placeRecognitionAvailable(pc, {gt}));
   EXPECT_THROW(vladDescriptor(vladInput(test::randomDescriptors(3, 32, CV_8UC1, 1)), vocabulary), Error);
   EXPECT_THROW(makeVladDescriber(cv::Mat()), Error);
-  pc.place = "none";
+  pc.place = PlaceBackend::kNone;
   EXPECT_THROW(makePlaceDescriber(pc, {}, vocabulary), Error);
-  pc.place = "bow";
-  EXPECT_THROW(pc.validate(), Error);
+  EXPECT_THROW(applyOverrides(pc, {"place=bow"}), Error);
 }
 
 }  // namespace

@@ -167,8 +167,8 @@ TEST(AssignStarts, UsesDifficultyDistances) {
 
 TEST(Difficulty, ParsesNamesAndRejectsOthers) {
   for (Difficulty d : {Difficulty::kEasy, Difficulty::kHard, Difficulty::kFull})
-    EXPECT_EQ(parseDifficulty(difficultyName(d)), d);
-  EXPECT_THROW(parseDifficulty("medium"), Error);
+    EXPECT_EQ(parseEnum<Difficulty>(enumName(d)), d);
+  EXPECT_THROW(parseEnum<Difficulty>("medium"), Error);
 }
 
 TEST(EpisodeConfig, ValidatesFieldsByName) {

@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/config.hpp"
 #include "core/error.hpp"
 #include "sim/mesh_fixtures.hpp"
 #include "test_util.hpp"
@@ -151,7 +152,7 @@ TEST(MeshImport, ZUpAndUnitScaleConvertToYUpMetres) {
   // One box in a z-up file, in centimetres: x [0, 100], y [0, 200], z [0, 300].
   test::writeObj(dir / "box.obj", {{"table", {0, 0, 0}, {100, 200, 300}, {9, 9, 9}}});
   MeshImportOptions options;
-  options.up_axis = "z";
+  options.up_axis = UpAxis::kZ;
   options.unit_scale = 0.01;
   const Scene scene = importMesh(dir / "box.obj", options);
   ASSERT_EQ(scene.instances.size(), 1u);
@@ -334,8 +335,8 @@ TEST(MeshImport, BadSideFilesAndOptionsAreErrors) {
   options.category_file = (dir / "absent.json").string();
   EXPECT_NE(errorOf([&] { importMesh(dir / "room.obj", options); }).find("absent.json"), std::string::npos);
   options = {};
-  options.up_axis = "x";
-  EXPECT_NE(errorOf([&] { importMesh(dir / "room.obj", options); }).find("up_axis"), std::string::npos);
+  EXPECT_NE(errorOf([&] { applyOverrides(options, {"up_axis=x"}); }).find("'up_axis' = 'x': expected one of y, z"),
+            std::string::npos);
   options = {};
   options.timeout_s = -1.0;  // 0 is valid: from the file size
   EXPECT_NE(errorOf([&] { importMesh(dir / "room.obj", options); }).find("timeout_s"), std::string::npos);

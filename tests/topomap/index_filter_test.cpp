@@ -12,8 +12,8 @@ namespace {
 // The filter on counts of matched segments, one unit of log-likelihood each.
 LocalizerConfig withFilter(const std::string& filter) {
   LocalizerConfig c;
-  c.filter = filter;
-  c.evidence = "segments";
+  c.filter = parseEnum<IndexFilterKind>(filter);
+  c.evidence = FilterEvidence::kSegments;
   c.match_weight = 1.0;
   return c;
 }

@@ -4,6 +4,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "core/config.hpp"
 #include "core/error.hpp"
 #include "perception/classical_fixtures.hpp"
 #include "topomap_fixtures.hpp"
@@ -15,7 +16,7 @@ namespace {
 // evidence is the count of matched segments at one unit of log-likelihood each.
 LocalizerConfig gtConfig() {
   LocalizerConfig c;
-  c.evidence = "segments";
+  c.evidence = FilterEvidence::kSegments;
   c.match_weight = 1.0;
   return c;
 }
@@ -164,7 +165,7 @@ TEST_F(PlaceLocalizerTest, BayesAndVoteBothFollowTheRunAndBayesLagsLess) {
   int i = 0;
   for (const char* filter : {"bayes", "vote"}) {
     LocalizerConfig config;
-    config.filter = filter;
+    config.filter = parseEnum<IndexFilterKind>(filter);
     Localizer loc = make(0, config);
     for (int q = 0; q < 4 * 59; ++q) {
       const auto r = step(loc, view(q));
@@ -192,11 +193,8 @@ TEST_F(LocalizerTest, RejectsBadConstruction) {
   bad.place_min_matches = 0;
   EXPECT_THROW(bad.validate(), Error);
   bad = {};
-  bad.filter = "mode";
-  EXPECT_THROW(bad.validate(), Error);
-  bad = {};
-  bad.evidence = "pixels";
-  EXPECT_THROW(bad.validate(), Error);
+  EXPECT_THROW(applyOverrides(bad, {"filter=mode"}), Error);
+  EXPECT_THROW(applyOverrides(bad, {"evidence=pixels"}), Error);
   // A place index of another map size.
   const auto classical = test::makeClassicalFixture(10);
   const auto places = makePlaceIndex(classical.map, extractMapFeatures(classical.map, *classical.matcher));

@@ -43,10 +43,10 @@ TEST(MapPlacesIo, Version2RoundTripsThePlaceDescriptors) {
   EXPECT_EQ(meta["places"]["kind"], "vlad");
   EXPECT_TRUE(meta["files"].contains("places/descriptors.npy"));
   const TopoMap back = loadMap(dir);
-  EXPECT_EQ(back.places.kind, "vlad");
+  EXPECT_EQ(back.places.kind, perception::PlaceBackend::kVlad);
   EXPECT_EQ(cv::norm(back.places.descriptors, f.map.places.descriptors, cv::NORM_INF), 0.0);
   EXPECT_EQ(cv::norm(back.places.vocabulary, f.map.places.vocabulary, cv::NORM_INF), 0.0);
-  EXPECT_EQ(back.meta.perception.place, "vlad");
+  EXPECT_EQ(back.meta.perception.place, perception::PlaceBackend::kVlad);
   // A map without place recognition stores null and no files.
   const auto gt = test::makeGtFixture(4);
   saveMap(gt.map, dir);
@@ -61,7 +61,8 @@ TEST(MapPlacesIo, Version1MapsLoadAndGetDescriptorsComputedFromTheirImages) {
   rewriteAsVersion1(dir);
   const TopoMap v1 = loadMap(dir);
   EXPECT_TRUE(v1.places.empty());
-  EXPECT_EQ(v1.meta.perception.place, "vlad");  // a classical version-1 map gets the classical preset's place
+  // A classical version-1 map gets the classical preset's place.
+  EXPECT_EQ(v1.meta.perception.place, perception::PlaceBackend::kVlad);
   EXPECT_EQ(v1.graph.edges(), f.map.graph.edges());
   const MapLocalizationData prepared = prepareLocalization(v1, *f.matcher);
   ASSERT_NE(prepared.places, nullptr);
@@ -71,7 +72,7 @@ TEST(MapPlacesIo, Version1MapsLoadAndGetDescriptorsComputedFromTheirImages) {
   const auto gt = test::makeGtFixture(4);
   saveMap(gt.map, dir);
   rewriteAsVersion1(dir);
-  EXPECT_EQ(loadMap(dir).meta.perception.place, "none");
+  EXPECT_EQ(loadMap(dir).meta.perception.place, perception::PlaceBackend::kNone);
 }
 
 TEST(MapPlacesIo, RejectsDamagedPlaceData) {

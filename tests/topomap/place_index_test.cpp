@@ -13,7 +13,7 @@ TEST(PlaceIndex, MapBuildStoresOneUnitDescriptorPerImage) {
   const auto f = test::makeClassicalFixture(30);
   const PlaceData& p = f.map.places;
   ASSERT_FALSE(p.empty());
-  EXPECT_EQ(p.kind, "vlad");
+  EXPECT_EQ(p.kind, perception::PlaceBackend::kVlad);
   EXPECT_EQ(p.descriptors.rows, 30);
   // 32 words x 128 SIFT dimensions (classical.vlad defaults).
   EXPECT_EQ(p.vocabulary.rows, 32);

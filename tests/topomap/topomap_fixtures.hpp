@@ -43,7 +43,7 @@ inline GtFixture makeClassicalFixture(int images = 40, std::uint64_t seed = 1) {
   f.segmenter = perception::makeGtSegmenter({}, {});
   MapMetadata meta;
   meta.perception = perception::perceptionPreset("classical");
-  meta.perception.segmenter = "gt";
+  meta.perception.segmenter = perception::Backend::kGt;
   f.matcher = perception::makeFeatureMatcher(meta.perception.classical.matcher);
   meta.camera.width = c.width;
   meta.camera.height = c.height;

@@ -5,6 +5,12 @@
 #include "core/error.hpp"
 
 namespace tango::perception {
+
+const EnumNames<FeatureKind>& enumNames(FeatureKind) {
+  static const EnumNames<FeatureKind> k("feature", {{FeatureKind::kSift, "sift"}, {FeatureKind::kOrb, "orb"}});
+  return k;
+}
+
 namespace {
 
 bool finite(double x) { return std::isfinite(x); }
@@ -26,7 +32,6 @@ void GraphSegmenterConfig::validate(const ConfigKey& key) const {
 }
 
 void FeatureMatcherConfig::validate(const ConfigKey& key) const {
-  requireOneOf(key("feature"), feature, {"sift", "orb"});
   require(max_keypoints >= 8 && max_keypoints <= 100000, "{} = {}: expected in [8, 100000]", key("max_keypoints"),
           max_keypoints);
   require(finite(sift_contrast_threshold) && sift_contrast_threshold > 0.0 && sift_contrast_threshold < 1.0,

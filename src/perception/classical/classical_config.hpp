@@ -6,8 +6,13 @@
 #include <string>
 
 #include "core/config_key.hpp"
+#include "core/enum_names.hpp"
 
 namespace tango::perception {
+
+// The keypoints and descriptors of the classical matcher.
+enum class FeatureKind { kSift, kOrb };
+const EnumNames<FeatureKind>& enumNames(FeatureKind);
 
 struct GraphSegmenterConfig {
   double sigma = 0.8;                // Gaussian pre-blur inside the graph segmentation, pixels
@@ -31,7 +36,7 @@ struct GraphSegmenterConfig {
 };
 
 struct FeatureMatcherConfig {
-  std::string feature = "sift";   // sift | orb
+  FeatureKind feature = FeatureKind::kSift;
   int max_keypoints = 1000;       // strongest keypoints kept per frame
   double sift_contrast_threshold = 0.01;  // SIFT DoG contrast threshold (OpenCV default 0.04: too few at 320×240)
   int orb_fast_threshold = 10;    // ORB FAST threshold, grey levels (OpenCV default 20)
@@ -45,7 +50,7 @@ struct FeatureMatcherConfig {
   void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
-    v("feature", feature, "sift | orb");
+    v("feature", feature, "keypoints and descriptors");
     v("max_keypoints", max_keypoints, "strongest keypoints kept per frame");
     v("sift_contrast_threshold", sift_contrast_threshold, "SIFT DoG contrast threshold");
     v("orb_fast_threshold", orb_fast_threshold, "ORB FAST corner threshold, grey levels");

@@ -12,7 +12,7 @@ namespace tango::perception {
 namespace {
 
 cv::Ptr<cv::Feature2D> makeDetector(const FeatureMatcherConfig& config) {
-  if (config.feature == "orb")
+  if (config.feature == FeatureKind::kOrb)
     return cv::ORB::create(config.max_keypoints, 1.2f, 8, config.orb_patch_size, 0, 2, cv::ORB::HARRIS_SCORE,
                            config.orb_patch_size, config.orb_fast_threshold);
   return cv::SIFT::create(config.max_keypoints, 3, config.sift_contrast_threshold);
@@ -96,7 +96,7 @@ KeypointFeatures extractKeypoints(const cv::Mat& rgb, const FeatureMatcherConfig
 std::vector<PixelMatch> matchKeypoints(const KeypointFeatures& source, const KeypointFeatures& target,
                                        const FeatureMatcherConfig& config) {
   require(source.feature == target.feature, "matchKeypoints: source features are '{}', target '{}': expected the same",
-          source.feature, target.feature);
+          enumName(source.feature), enumName(target.feature));
   require(source.descriptors.rows == static_cast<int>(source.keypoints.size()) &&
               target.descriptors.rows == static_cast<int>(target.keypoints.size()),
           "matchKeypoints: descriptor rows do not match keypoint counts");

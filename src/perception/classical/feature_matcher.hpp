@@ -18,7 +18,7 @@ namespace tango::perception {
 // Keypoints and descriptors of one frame, as the classical matcher extracts them.
 class KeypointFeatures final : public FrameFeatures {
  public:
-  std::string feature;               // "sift" | "orb": frames of different kinds do not match
+  FeatureKind feature = FeatureKind::kSift;  // frames of different kinds do not match
   int width = 0, height = 0;         // image size
   std::vector<cv::KeyPoint> keypoints;
   cv::Mat descriptors;               // one row per keypoint (CV_32F for SIFT, CV_8U for ORB)

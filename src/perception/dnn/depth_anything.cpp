@@ -68,8 +68,8 @@ cv::Mat resizeAlignCorners(const cv::Mat& src, cv::Size size) {
 cv::Mat depthFromOutput(const cv::Mat& output, cv::Size image, const DepthAnythingConfig& config) {
   require(output.type() == CV_32FC1 && !output.empty(), "Depth Anything output: expected a CV_32FC1 plane");
   cv::Mat resized;
-  cv::resize(output, resized, image, 0, 0, config.resize == "bilinear" ? cv::INTER_LINEAR : cv::INTER_NEAREST);
-  const bool metric = config.output == "metric";
+  cv::resize(output, resized, image, 0, 0, config.resize == DepthResize::kBilinear ? cv::INTER_LINEAR : cv::INTER_NEAREST);
+  const bool metric = config.output == DepthOutput::kMetric;
   for (int r = 0; r < resized.rows; ++r) {
     float* p = resized.ptr<float>(r);
     for (int c = 0; c < resized.cols; ++c) {

@@ -5,6 +5,18 @@
 #include "core/error.hpp"
 
 namespace tango::perception {
+
+const EnumNames<DepthOutput>& enumNames(DepthOutput) {
+  static const EnumNames<DepthOutput> k("depth output", {{DepthOutput::kMetric, "metric"}, {DepthOutput::kInverse, "inverse"}});
+  return k;
+}
+
+const EnumNames<DepthResize>& enumNames(DepthResize) {
+  static const EnumNames<DepthResize> k("depth resize",
+                                        {{DepthResize::kNearest, "nearest"}, {DepthResize::kBilinear, "bilinear"}});
+  return k;
+}
+
 namespace {
 
 void requireUnit(double x, const std::string& key) {
@@ -32,12 +44,10 @@ void DepthAnythingConfig::validate(const ConfigKey& key) const {
   require(input_height >= 14 && input_height % 14 == 0 && input_width >= 14 && input_width % 14 == 0,
           "{} x {} = {} x {}: expected multiples of 14", key("input_height"), key("input_width"), input_height,
           input_width);
-  requireOneOf(key("output"), output, {"metric", "inverse"});
   require(std::isfinite(metric_scale) && metric_scale > 0, "{} = {}: expected > 0", key("metric_scale"), metric_scale);
   require(std::isfinite(inverse_scale) && inverse_scale != 0, "{} = {}: expected finite and nonzero",
           key("inverse_scale"), inverse_scale);
   require(std::isfinite(inverse_shift), "{} = {}: expected finite", key("inverse_shift"), inverse_shift);
-  requireOneOf(key("resize"), resize, {"nearest", "bilinear"});
 }
 
 void ClipConfig::validate(const ConfigKey& key) const {

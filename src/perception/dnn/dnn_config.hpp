@@ -7,8 +7,19 @@
 #include <vector>
 
 #include "core/config_key.hpp"
+#include "core/enum_names.hpp"
 
 namespace tango::perception {
+
+// What a depth network outputs.
+enum class DepthOutput {
+  kMetric,   // metres = metric_scale * out
+  kInverse,  // affine-invariant inverse depth: metres = 1 / (inverse_scale * out + inverse_shift)
+};
+// How the depth map is resized back to the image.
+enum class DepthResize { kNearest, kBilinear };  // nearest: the reference's
+const EnumNames<DepthOutput>& enumNames(DepthOutput);
+const EnumNames<DepthResize>& enumNames(DepthResize);
 
 // FastSAM / YOLOv8-seg export: images [1,3,H,W] -> output0 [1,4+nc+32,A], output1 [1,32,H/4,W/4].
 struct FastSamConfig {
@@ -42,11 +53,11 @@ struct DepthAnythingConfig {
   int input_height = 392;          // net input height (multiple of 14); the reference's size for 240x320
   int input_width = 518;           // net input width (multiple of 14)
   bool keep_aspect = true;         // fit the image into input_* with MiDaS "minimal" keep-aspect resizing
-  std::string output = "metric";   // metric: metres = scale * out; inverse: metres = 1 / (a * out + b)
+  DepthOutput output = DepthOutput::kMetric;
   double metric_scale = 0.44;      // reference's empirical depth_scale (docs/reference.md §5)
   double inverse_scale = 1.0;      // a: disparity = a * out + b (inverse output only)
   double inverse_shift = 0.0;      // b
-  std::string resize = "nearest";  // back to the image size: nearest (reference) | bilinear
+  DepthResize resize = DepthResize::kNearest;  // back to the image size
   void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
@@ -54,11 +65,11 @@ struct DepthAnythingConfig {
     v("input_height", input_height, "net input height, multiple of 14");
     v("input_width", input_width, "net input width, multiple of 14");
     v("keep_aspect", keep_aspect, "keep the image's aspect ratio (MiDaS 'minimal' resize)");
-    v("output", output, "metric | inverse (affine-invariant inverse depth)");
+    v("output", output, "what the net outputs: metric depth or affine-invariant inverse depth");
     v("metric_scale", metric_scale, "metres per metric output unit");
     v("inverse_scale", inverse_scale, "inverse output: disparity = inverse_scale * out + inverse_shift");
     v("inverse_shift", inverse_shift, "inverse output: disparity offset");
-    v("resize", resize, "nearest | bilinear resize back to the image");
+    v("resize", resize, "interpolation back to the image size");
   }
 };
 

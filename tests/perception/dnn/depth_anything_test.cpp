@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "core/config.hpp"
 #include "core/error.hpp"
 #include "perception/dnn/test_models.hpp"
 
@@ -62,10 +63,10 @@ TEST(DepthAnything, MetricOutputIsScaledAndResizedBack) {
 
 TEST(DepthAnything, InverseOutputAndBilinearResize) {
   DepthAnythingConfig c = config();
-  c.output = "inverse";
+  c.output = DepthOutput::kInverse;
   c.inverse_scale = 2.0;
   c.inverse_shift = 0.5;
-  c.resize = "bilinear";
+  c.resize = DepthResize::kBilinear;
   const cv::Mat d = makeDepthAnything(c, {320, 240})->depth(halves());
   EXPECT_NEAR(d.at<float>(100, 40), 1.0 / (2.0 * fakeOutput(200, 100, 50) + 0.5), 1e-5);
   EXPECT_NEAR(d.at<float>(100, 300), 1.0 / (2.0 * fakeOutput(0, 0, 0) + 0.5), 1e-5);
@@ -79,7 +80,7 @@ TEST(DepthAnything, InvalidValuesBecomeUnknown) {
   EXPECT_EQ(d.at<float>(0, 1), 0.f);
   EXPECT_EQ(d.at<float>(0, 2), 0.f);
   EXPECT_NEAR(d.at<float>(0, 3), 0.88f, 1e-6);
-  c.output = "inverse";
+  c.output = DepthOutput::kInverse;
   d = depthFromOutput(out, {4, 1}, c);
   EXPECT_EQ(d.at<float>(0, 0), 0.f);  // negative disparity
   EXPECT_EQ(d.at<float>(0, 2), 0.f);  // infinitely far
@@ -99,8 +100,7 @@ TEST(DepthAnything, BadModelsAndInputs) {
   c.input_width = 500;
   expectErrorContaining([&] { makeDepthAnything(c, {320, 240}); }, {"multiples of 14"});
   c = config();
-  c.output = "disparity";
-  EXPECT_THROW(makeDepthAnything(c, {320, 240}), Error);
+  EXPECT_THROW(applyOverrides(c, {"output=disparity"}), Error);
   const auto source = makeDepthAnything(config(), {320, 240});
   EXPECT_THROW(source->depth(Observation{}), Error);
 }

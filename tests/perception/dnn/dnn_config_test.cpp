@@ -24,7 +24,7 @@ TEST(DnnConfig, YamlRoundTrip) {
   DnnConfig c;
   c.fastsam.model = "/m/fs.onnx";
   c.fastsam.swap_rb = true;
-  c.depth_anything.output = "inverse";
+  c.depth_anything.output = DepthOutput::kInverse;
   c.clip.labels = {"floor", "rug"};
   c.clip.threshold = 0.3;
   c.superpoint.resize_long_side = 0;
@@ -43,7 +43,7 @@ TEST(DnnConfig, BadValuesNameTheKey) {
   test::expectErrorContaining([&] { loadYamlText(c, "fastsam:\n  imgsz: 481\n"); }, {"fastsam.imgsz = 481"});
   c = DnnConfig{};
   test::expectErrorContaining([&] { loadYamlText(c, "depth_anything:\n  resize: cubic\n"); },
-                              {"depth_anything.resize = 'cubic'"});
+                              {"'depth_anything.resize' = 'cubic': expected one of nearest, bilinear"});
   c = DnnConfig{};
   test::expectErrorContaining([&] { loadYamlText(c, "clip:\n  thresh: 0.2\n"); }, {"clip.thresh"});
   c = DnnConfig{};

@@ -61,7 +61,7 @@ TEST(GlobalDescriptor, SimilarFramesAreCloserThanDifferentOnesAndAnySizeIsResize
 
 TEST(GlobalDescriptor, ThroughThePerceptionFactory) {
   PerceptionConfig pc;
-  pc.place = "dnn";
+  pc.place = PlaceBackend::kDnn;
   pc.dnn.global_descriptor = config();
   EXPECT_TRUE(trainPlaceVocabulary(pc, {}).empty());  // nothing to learn from the map
   const auto d = makePlaceDescriber(pc, {}, cv::Mat())->describe(uniform({10, 200, 10}), FrameFeatures{});
