@@ -26,3 +26,11 @@ if(TANGO_WITH_SIM)
     DEPS tango::nav tango::control tango::topomap tango::perception tango::sim TBB::tbb
     PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp)
 endif()
+
+# Sanitizer / fuzzer builds compile at -O1 (cmake/Sanitize.cmake), where the brute-force
+# descriptor search is not vectorised and makes a classical no-gt step ~100x slower than
+# Release (the navigate replay test then runs past CTest's limit). Its 8-lane loops are
+# exact without reassociation, so -O2 keeps the results and the instrumentation.
+if(TANGO_SANITIZE OR TANGO_BUILD_FUZZERS)
+  set_source_files_properties(perception/classical/descriptor_knn.cpp PROPERTIES COMPILE_OPTIONS -O2)
+endif()
