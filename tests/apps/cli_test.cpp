@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cstdio>
 #include <regex>
 #include <string>
 
@@ -13,6 +15,19 @@ TEST(Cli, VersionNamesTheProjectVersionAndCommit) {
   const test::CommandRun r = test::runTango("--version");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output, "tango " + std::string(core::version()) + " (commit " + std::string(core::gitCommit()) + ")\n");
+}
+
+TEST(Cli, VersionCommitIsTheCheckedOutOne) {
+  // The configure step re-runs when HEAD moves (cmake/TangoVersion.cmake): a build of this
+  // checkout names its commit, not the one CMake first configured.
+  FILE* pipe = ::popen(("git -C '" + test::sourceDir().string() + "' rev-parse --short HEAD 2>/dev/null").c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::array<char, 128> buf{};
+  std::string head = std::fgets(buf.data(), buf.size(), pipe) ? buf.data() : "";
+  const int status = ::pclose(pipe);
+  if (status != 0 || head.empty()) GTEST_SKIP() << "not a git checkout";
+  head.erase(head.find_last_not_of("\n") + 1);
+  EXPECT_EQ(std::string(core::gitCommit()), head) << "rebuild after a commit: the binary names an older one";
 }
 
 }  // namespace
