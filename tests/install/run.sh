@@ -23,6 +23,13 @@ cmake --install "$build" --prefix "$prefix" > "$work"/install.log
 # The compiler that built tango (a sanitizer build's libraries need clang's runtime).
 cxx=$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build"/CMakeCache.txt)
 cxx=${cxx:-c++}
+# A sanitizer build's Python module needs the ASan runtime loaded before the interpreter's
+# own allocations (as the Python tests do, python/CMakeLists.txt); CPython's exit leaks are not tango's.
+python_env=()
+if grep -q '^TANGO_SANITIZE:BOOL=ON' "$build"/CMakeCache.txt; then
+  python_env=(LD_PRELOAD="$("$cxx" -print-file-name=libclang_rt.asan-x86_64.so)"
+              ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:abort_on_error=1)
+fi
 
 step "consumer: find_package(tango REQUIRED COMPONENTS control)"
 cmake -S "$source_dir"/tests/install -B "$work"/consumer -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_COMPILER="$cxx" \
@@ -41,7 +48,8 @@ step "installed CLI and Python package"
 "$prefix"/bin/tango --version
 site=$(echo "$prefix"/lib/python3*/dist-packages)
 if [ -d "$site" ]; then  # not in a -DTANGO_BUILD_PYTHON=OFF build
-  PYTHONPATH=$site /usr/bin/python3 -c 'import tango; print("python tango", tango.__version__, tango.__file__)'
+  env "${python_env[@]}" PYTHONPATH="$site" /usr/bin/python3 -c \
+    'import tango; print("python tango", tango.__version__, tango.__file__)'
 fi
 
 step "add_subdirectory from a parent project (configure)"
