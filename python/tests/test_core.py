@@ -156,6 +156,8 @@ def test_version_is_the_cli_version_and_commit(tango_exe):
     import subprocess
     assert re.fullmatch(r"[0-9]+\.[0-9]+\.[0-9]+\+([0-9a-f]{4,40}|unknown)", tango.__version__)
     assert tango.__version__.endswith("+" + tango.__git_commit__)
-    cli = subprocess.run([tango_exe, "--version"], capture_output=True, text=True, check=True).stdout.strip()
+    from conftest import cli_env
+    cli = subprocess.run([tango_exe, "--version"], capture_output=True, text=True, check=True,
+                         env=cli_env()).stdout.strip()
     version, commit = tango.__version__.split("+")
     assert cli == f"tango {version} (commit {commit})"
