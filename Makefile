@@ -59,8 +59,10 @@ sanitize-build: deps $(SANITIZE_BUILD)/CMakeCache.txt
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 
 # The whole suite (C++, Python, CLI sweeps) under ASan + UBSan.
+# Sanitized code runs 10-100x slower: a test without its own limit gets an hour, not CTest's
+# 25 minutes (the no-gt navigate replay test takes ~23 minutes on two cores).
 check-sanitize: sanitize-build
-	$(SANITIZE_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS) \
+	$(SANITIZE_ENV) ctest --test-dir $(SANITIZE_BUILD) --output-on-failure -j $(JOBS) --timeout 3600 \
 	  $(if $(strip $(SANITIZE_TESTS)),-R '$(strip $(SANITIZE_TESTS))') \
 	  $(if $(strip $(SANITIZE_EXCLUDE)),-E '$(strip $(SANITIZE_EXCLUDE))') \
 	  $(if $(strip $(SANITIZE_LABELS)),-L '$(strip $(SANITIZE_LABELS))')

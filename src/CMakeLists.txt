@@ -28,9 +28,8 @@ if(TANGO_WITH_SIM)
 endif()
 
 # Sanitizer / fuzzer builds compile at -O1 (cmake/Sanitize.cmake), where the brute-force
-# descriptor search is not vectorised and makes a classical no-gt step ~100x slower than
-# Release (the navigate replay test then runs past CTest's limit). Its 8-lane loops are
-# exact without reassociation, so -O2 keeps the results and the instrumentation.
+# descriptor search, most of a sanitized classical no-gt step, is not vectorised. Its 8-lane
+# loops are exact without reassociation, so -O2 keeps the results and the instrumentation.
 if(TANGO_SANITIZE OR TANGO_BUILD_FUZZERS)
   set_source_files_properties(perception/classical/descriptor_knn.cpp PROPERTIES COMPILE_OPTIONS -O2)
 endif()
