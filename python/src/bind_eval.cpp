@@ -114,8 +114,9 @@ void bindEval(py::module_& parent) {
                            parseEnum<nav::GoalSourceKind>(goal_source), parseEnum<sim::Difficulty>(difficulty),
                            parseEnum<GoalKind>(goals), max_steps};
            }),
-           py::arg("episode_id"), py::arg("controller") = "tango", py::arg("goal_source") = "gt-metric",
-           py::arg("difficulty") = "easy", py::arg("goals") = "teach", py::arg("max_steps") = 500)
+           py::arg("episode_id"), py::arg("controller") = enumName(RunKey{}.controller),
+           py::arg("goal_source") = enumName(RunKey{}.goal_source), py::arg("difficulty") = enumName(RunKey{}.difficulty),
+           py::arg("goals") = enumName(RunKey{}.goals), py::arg("max_steps") = RunKey{}.max_steps)
       .def_readwrite("episode_id", &RunKey::episode_id)
       .def_readwrite("max_steps", &RunKey::max_steps)
       .def("__str__", &RunKey::str);

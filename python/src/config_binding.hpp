@@ -142,13 +142,13 @@ py::class_<C> bindConfig(py::handle scope, const char* name, const char* doc) {
               using E = typename T::value_type;
               require(py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value),
                       "'{}': expected a list of str, each one of {}", key, enumNames(E{}).list(", ", true));
-              T values;
+              std::vector<std::string> names;
               for (const auto& item : py::reinterpret_borrow<py::sequence>(value)) {
                 require(py::isinstance<py::str>(item), "'{}': expected a list of str, each one of {}", key,
                         enumNames(E{}).list(", ", true));
-                values.push_back(enumNames(E{}).parse(item.cast<std::string>()));
+                names.push_back(item.cast<std::string>());
               }
-              field = std::move(values);
+              field = parseEnums<E>(names);
             } else {
               try {
                 field = value.cast<T>();

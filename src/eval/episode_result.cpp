@@ -9,10 +9,12 @@
 
 namespace tango::eval {
 
-std::string RunKey::str() const {
-  return fmt::format("{}|{}|{}|{}|{}|{}", episode_id, enumName(controller), enumName(goal_source), enumName(difficulty),
-                     enumName(goals), max_steps);
+std::string RunKey::modes(std::string_view separator) const {
+  return fmt::format("{1}{0}{2}{0}{3}{0}{4}", separator, enumName(controller), enumName(goal_source),
+                     enumName(difficulty), enumName(goals));
 }
+
+std::string RunKey::str() const { return fmt::format("{}|{}|{}", episode_id, modes("|"), max_steps); }
 
 double EpisodeResult::softSpl() const {
   return outcome == Outcome::kError ? 0.0 : eval::softSpl(start_geodesic_m, final_geodesic_m, path_length_m);

@@ -5,6 +5,7 @@
 // a message asking for a rerun: they lack the provenance merge and report check.
 #include <nlohmann/json_fwd.hpp>
 #include <string>
+#include <string_view>
 
 #include "eval/eval_modes.hpp"
 #include "eval/metrics.hpp"
@@ -27,6 +28,8 @@ struct RunKey {
   int max_steps = 500;
 
   std::string str() const;  // "episode|controller|goal_source|difficulty|goals|max_steps"
+  // "controller<sep>goal_source<sep>difficulty<sep>goals", by the modes' names.
+  std::string modes(std::string_view separator) const;
   bool operator==(const RunKey&) const = default;
 };
 

@@ -50,8 +50,7 @@ namespace {
 
 // A run's picture name: <controller>_<source>_<difficulty>_<goals>_<steps>.png.
 std::string runName(const RunKey& k) {
-  return fmt::format("{}_{}_{}_{}_{}", enumName(k.controller), enumName(k.goal_source), enumName(k.difficulty),
-                     enumName(k.goals), k.max_steps);
+  return fmt::format("{}_{}", k.modes("_"), k.max_steps);
 }
 
 // The config is part of the results' identity: a resumed run must use the same one.

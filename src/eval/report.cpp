@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <map>
-#include <set>
 #include <tuple>
 
 #include "core/atomic_file.hpp"
@@ -30,15 +29,6 @@ const GroupStats* find(const std::vector<GroupStats>& groups, nav::ControllerKin
         g.max_steps == max_steps)
       return &g;
   return nullptr;
-}
-
-// The values present, in the paper's order (the enums are declared in it).
-template <class F>
-auto distinct(const std::vector<GroupStats>& groups, F get) {
-  using E = std::decay_t<decltype(get(groups.front()))>;
-  std::set<E> s;
-  for (const auto& g : groups) s.insert(get(g));
-  return std::vector<E>(s.begin(), s.end());
 }
 
 // The names of `values` (a table's header).
@@ -92,7 +82,7 @@ std::string summaryMarkdown(const std::vector<GroupStats>& groups) {
       "# tango evaluation summary\n\nCells: success % [95 % Wilson interval] (successes/episodes), mean SPL, mean "
       "soft-SPL (docs/results_format.md).\n";
   if (groups.empty()) return md + "\nNo results yet.\n";
-  const std::vector<sim::Difficulty> difficulties = distinct(groups, [](const auto& g) { return g.difficulty; });
+  const std::vector<sim::Difficulty> difficulties = presentValues(groups, [](const auto& g) { return g.difficulty; });
   int main_steps = 0;
   for (const auto& g : groups) main_steps = std::max(main_steps, g.max_steps);
 
@@ -108,8 +98,8 @@ std::string summaryMarkdown(const std::vector<GroupStats>& groups) {
 
   md += fmt::format("\n## Table I: success rate by controller and goal source ({} steps, teach goals)\n\n", main_steps);
   md += header("goal source / controller", names(difficulties));
-  for (const auto source : distinct(groups, [](const auto& g) { return g.goal_source; }))
-    for (const auto controller : distinct(groups, [](const auto& g) { return g.controller; })) {
+  for (const auto source : presentValues(groups, [](const auto& g) { return g.goal_source; }))
+    for (const auto controller : presentValues(groups, [](const auto& g) { return g.controller; })) {
       std::string row = fmt::format("| {} / {} |", enumName(source), enumName(controller));
       bool any = false;
       for (const auto d : difficulties) {
@@ -122,7 +112,7 @@ std::string summaryMarkdown(const std::vector<GroupStats>& groups) {
 
   // Table III: auto-switch ablation (paper: GT-metric, hard, 250 steps).
   std::string t3;
-  for (const auto source : distinct(groups, [](const auto& g) { return g.goal_source; }))
+  for (const auto source : presentValues(groups, [](const auto& g) { return g.goal_source; }))
     for (const auto controller : {nav::ControllerKind::kTangoNoSwitch, nav::ControllerKind::kTango})
       if (const GroupStats* g = find(groups, controller, source, sim::Difficulty::kHard, GoalKind::kTeach, 250))
         t3 += fmt::format("| {} / {} | {} |\n", enumName(source), enumName(controller), cell(g));
@@ -132,8 +122,8 @@ std::string summaryMarkdown(const std::vector<GroupStats>& groups) {
 
   // Table IV: teach vs alt goals.
   std::string t4;
-  for (const auto source : distinct(groups, [](const auto& g) { return g.goal_source; }))
-    for (const auto controller : distinct(groups, [](const auto& g) { return g.controller; }))
+  for (const auto source : presentValues(groups, [](const auto& g) { return g.goal_source; }))
+    for (const auto controller : presentValues(groups, [](const auto& g) { return g.controller; }))
       for (const auto goals : {GoalKind::kTeach, GoalKind::kAlt}) {
         std::string row = fmt::format("| {} / {} / {} |", enumName(source), enumName(controller), enumName(goals));
         bool any_alt = false;

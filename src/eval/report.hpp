@@ -4,7 +4,9 @@
 // Table IV (teach vs alt goals), each with episode counts; summary.csv has every
 // group; summary.png draws success % bars per controller and difficulty.
 #include <filesystem>
+#include <set>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "eval/episode_result.hpp"
@@ -35,6 +37,16 @@ struct GroupStats {
 };
 
 std::vector<GroupStats> groupResults(const std::vector<EpisodeResult>& results);
+
+// The values of get(g) that `groups` holds, each once, in the paper's order (the mode enums
+// are declared in it): the rows and columns of the tables and the summary figure.
+template <class F>
+auto presentValues(const std::vector<GroupStats>& groups, F get) {
+  using E = std::decay_t<decltype(get(groups.front()))>;
+  std::set<E> present;
+  for (const auto& g : groups) present.insert(get(g));
+  return std::vector<E>(present.begin(), present.end());
+}
 
 // Markdown with the three tables (a table is omitted when no run matches it).
 std::string summaryMarkdown(const std::vector<GroupStats>& groups);

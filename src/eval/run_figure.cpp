@@ -49,8 +49,7 @@ cv::Mat drawRunFigure(const RunFigureBase& base, const RunTrace& trace, const Ep
   legend.push_back({result.success() ? "run end (success)" : "run end (goal not reached)",
                     result.success() ? kSucceededEnd : kFailedEnd, Mark::kDot});
   const auto& k = result.key;
-  const std::string line1 = fmt::format("{}  {} / {} / {} / {}", k.episode_id, enumName(k.controller),
-                                        enumName(k.goal_source), enumName(k.difficulty), enumName(k.goals));
+  const std::string line1 = fmt::format("{}  {}", k.episode_id, k.modes(" / "));
   const std::string line2 =
       fmt::format("{}  steps {}  distance to goal {:.2f} m  SPL {:.2f}  soft-SPL {:.2f}  collisions {}  fallback {:.0f}%",
                   result.success() ? "SUCCESS" : (result.outcome == Outcome::kError ? "ERROR" : "FAILED"),

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <functional>
 #include <opencv2/imgproc.hpp>
-#include <set>
 
 namespace tango::eval {
 namespace {
@@ -21,15 +20,6 @@ cv::Scalar controllerColor(nav::ControllerKind controller) {
     case nav::ControllerKind::kTangoNoSwitch: return {200, 190, 110};  // light blue
   }
   return {120, 120, 120};
-}
-
-// The values present, in the paper's order (the enums are declared in it).
-template <class F>
-auto ordered(const std::vector<GroupStats>& groups, F get) {
-  using E = std::decay_t<decltype(get(groups.front()))>;
-  std::set<E> present;
-  for (const auto& g : groups) present.insert(get(g));
-  return std::vector<E>(present.begin(), present.end());
 }
 
 int textWidth(const std::string& s, double scale) {
@@ -61,9 +51,9 @@ cv::Mat drawSummaryFigure(const std::vector<GroupStats>& all) {
   for (const auto& g : all)
     if (g.goals == GoalKind::kTeach && g.max_steps == main_steps) groups.push_back(g);
 
-  const auto sources = ordered(groups, [](const auto& g) { return g.goal_source; });
-  const auto controllers = ordered(groups, [](const auto& g) { return g.controller; });
-  const auto difficulties = ordered(groups, [](const auto& g) { return g.difficulty; });
+  const auto sources = presentValues(groups, [](const auto& g) { return g.goal_source; });
+  const auto controllers = presentValues(groups, [](const auto& g) { return g.controller; });
+  const auto difficulties = presentValues(groups, [](const auto& g) { return g.difficulty; });
 
   const std::vector<Plot> plots{
       {"success % (95 % CI)", 100.0, {0, 25, 50, 75, 100}, [](double v) { return fmt::format("{:.0f}", v); },

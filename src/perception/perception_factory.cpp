@@ -14,6 +14,14 @@
 #include "perception/traversability.hpp"
 
 namespace tango::perception {
+namespace {
+
+// After a switch over every value of a back-end enum: only a bug (a cast integer) gets here.
+[[noreturn]] void notABackend(const char* what, int value) {
+  throw InternalError(fmt::format("{} = {}: not a back-end", what, value));
+}
+
+}  // namespace
 
 const EnumNames<Backend>& enumNames(Backend) {
   static const EnumNames<Backend> k("perception back-end",
@@ -63,7 +71,7 @@ PerceptionConfig perceptionPreset(Backend preset) {
       c.place = PlaceBackend::kVlad;  // over SuperPoint descriptors: no extra model needed
       return c;
   }
-  fail("perception preset {}: not a preset", static_cast<int>(preset));
+  notABackend("perception preset", static_cast<int>(preset));
 }
 
 PerceptionConfig perceptionPreset(const std::string& name) { return perceptionPreset(parseEnum<Backend>(name)); }
@@ -75,7 +83,7 @@ std::unique_ptr<Segmenter> makeSegmenter(const PerceptionConfig& config, const P
     case Backend::kClassical: return makeGraphSegmenter(config.classical.segmenter);
     case Backend::kDnn: return makeFastSamSegmenter(config.dnn.fastsam, {context.camera.width, context.camera.height});
   }
-  fail("perception.segmenter = {}: not a back-end", static_cast<int>(config.segmenter));
+  notABackend("perception.segmenter", static_cast<int>(config.segmenter));
 }
 
 std::unique_ptr<SegmentMatcher> makeSegmentMatcher(const PerceptionConfig& config, const PerceptionContext& context) {
@@ -87,7 +95,7 @@ std::unique_ptr<SegmentMatcher> makeSegmentMatcher(const PerceptionConfig& confi
       return makeSuperPointLightGlue(config.dnn.superpoint, config.dnn.lightglue,
                                      {context.camera.width, context.camera.height});
   }
-  fail("perception.matcher = {}: not a back-end", static_cast<int>(config.matcher));
+  notABackend("perception.matcher", static_cast<int>(config.matcher));
 }
 
 std::unique_ptr<DepthSource> makeDepthSource(const PerceptionConfig& config, const PerceptionContext& context) {
@@ -96,7 +104,7 @@ std::unique_ptr<DepthSource> makeDepthSource(const PerceptionConfig& config, con
     case DepthBackend::kSensor: return makeSensorDepth();
     case DepthBackend::kDnn: return makeDepthAnything(config.dnn.depth_anything, {context.camera.width, context.camera.height});
   }
-  fail("perception.depth = {}: not a back-end", static_cast<int>(config.depth));
+  notABackend("perception.depth", static_cast<int>(config.depth));
 }
 
 std::unique_ptr<Traversability> makeTraversability(const PerceptionConfig& config, const PerceptionContext& context) {
@@ -107,7 +115,7 @@ std::unique_ptr<Traversability> makeTraversability(const PerceptionConfig& confi
       return makeGeometricTraversability(config.classical.traversability, context.camera, context.intrinsics);
     case TraversabilityBackend::kDnn: return makeClipTraversability(config.dnn.clip);
   }
-  fail("perception.traversability = {}: not a back-end", static_cast<int>(config.traversability));
+  notABackend("perception.traversability", static_cast<int>(config.traversability));
 }
 
 bool placeRecognitionAvailable(const PerceptionConfig& config,
