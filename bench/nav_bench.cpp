@@ -155,9 +155,16 @@ void BM_GtMetricStep(benchmark::State& state) {
 BENCHMARK(BM_GtMetricStep)->Unit(benchmark::kMillisecond)->Iterations(400);
 
 // The classical map of the fixture's teach run, its goal, and the robot-side components
-// as the episode runner called them before the Navigator.
+// as the episode runner called them before the Navigator. The benchmarks' argument is the
+// matcher's detect_scale in percent: 100 (full-size SIFT) is the baseline of the default.
+perception::PerceptionConfig classicalWithDetectScale(int percent) {
+  perception::PerceptionConfig c = perception::perceptionPreset("classical");
+  c.classical.matcher.detect_scale = percent / 100.0;
+  return c;
+}
+
 struct ClassicalSetup {
-  perception::PerceptionConfig classical = perception::perceptionPreset("classical");
+  perception::PerceptionConfig classical;
   std::shared_ptr<const nav::NavMap> map;
   int goal_image = 0, goal_node = 0;
   nav::NavigatorConfig config;
@@ -165,7 +172,7 @@ struct ClassicalSetup {
   std::unique_ptr<perception::DepthSource> depth;
   std::unique_ptr<perception::Traversability> traversability;
   std::unique_ptr<control::TangoController> controller;
-  ClassicalSetup() {
+  explicit ClassicalSetup(int detect_scale_percent) : classical(classicalWithDetectScale(detect_scale_percent)) {
     const Fixture& f = fixture();
     const CameraConfig& camera = f.episode.robot_camera;
     const perception::PerceptionContext teach_ctx{f.episode.teach_camera, &f.world->categories};
@@ -192,7 +199,7 @@ struct ClassicalSetup {
 
 void BM_ClassicalNoGtStep(benchmark::State& state) {
   const Fixture& f = fixture();
-  ClassicalSetup c;
+  ClassicalSetup c(static_cast<int>(state.range(0)));
   const auto& [classical, map, goal_image, goal_node, config, segmenter, depth, traversability, controller] = c;
   const auto makeSource = [&] {
     return std::make_unique<topomap::TopologicalGoalSource>(map->map(), map->matcher(), goal_node, config.topological,
@@ -223,7 +230,7 @@ void BM_ClassicalNoGtStep(benchmark::State& state) {
         navigator->reset(0);
       });
 }
-BENCHMARK(BM_ClassicalNoGtStep)->Unit(benchmark::kMillisecond)->Iterations(120);
+BENCHMARK(BM_ClassicalNoGtStep)->ArgName("detect_scale_pct")->Arg(100)->Arg(60)->Unit(benchmark::kMillisecond)->Iterations(120);
 
 // The classical no-gt step's parts, each timed on its own over the same frames (one core,
 // robot camera): what to attack first. The localiser starts at image 0 as the
@@ -231,7 +238,7 @@ BENCHMARK(BM_ClassicalNoGtStep)->Unit(benchmark::kMillisecond)->Iterations(120);
 // CPU time (on a shared machine wall time also counts the other jobs' turns).
 void BM_ClassicalNoGtParts(benchmark::State& state) {
   const Fixture& f = fixture();
-  ClassicalSetup c;
+  ClassicalSetup c(static_cast<int>(state.range(0)));
   const auto& [classical, map, goal_image, goal_node, config, segmenter, depth, traversability, controller] = c;
   const bool use_goal_nbrs = config.topological.planner.use_goal_nbrs;
   const topomap::GlobalPlanner planner(map->map().graph,
@@ -292,7 +299,7 @@ void BM_ClassicalNoGtParts(benchmark::State& state) {
   state.counters["sum_ms"] = 1e3 * total / steps;
   state.counters["lost_pct"] = 100.0 * static_cast<double>(lost) / steps;
 }
-BENCHMARK(BM_ClassicalNoGtParts)->Unit(benchmark::kMillisecond)->Iterations(120);
+BENCHMARK(BM_ClassicalNoGtParts)->ArgName("detect_scale_pct")->Arg(100)->Arg(60)->Unit(benchmark::kMillisecond)->Iterations(120);
 
 }  // namespace
 }  // namespace tango

@@ -48,6 +48,7 @@ class FeatureMatcherConfig:
     sift_contrast_threshold: float
     orb_fast_threshold: int
     orb_patch_size: int
+    detect_scale: float
     ratio: float
     ransac_threshold_px: float
     ransac_confidence: float

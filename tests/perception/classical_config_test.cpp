@@ -58,6 +58,8 @@ TEST(ClassicalConfig, RejectsBadValuesNamingTheKey) {
       {"classical.segmenter.min_area_fraction", [](ClassicalConfig& c) { c.segmenter.min_area_fraction = 1.0; }},
       {"classical.segmenter.min_thickness_px", [](ClassicalConfig& c) { c.segmenter.min_thickness_px = -1; }},
       {"classical.matcher.min_votes", [](ClassicalConfig& c) { c.matcher.min_votes = 0; }},
+      {"classical.matcher.detect_scale", [](ClassicalConfig& c) { c.matcher.detect_scale = 0.0; }},
+      {"classical.matcher.detect_scale", [](ClassicalConfig& c) { c.matcher.detect_scale = 1.5; }},
       {"classical.matcher.min_inlier_ratio", [](ClassicalConfig& c) { c.matcher.min_inlier_ratio = 2; }},
       {"classical.traversability.max_range_m", [](ClassicalConfig& c) { c.traversability.max_range_m = 0; }},
       {"classical.traversability.segment_majority", [](ClassicalConfig& c) { c.traversability.segment_majority = 1; }},

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/error.hpp"
 #include "perception/classical/graph_segmenter.hpp"
 #include "perception/classical_fixtures.hpp"
@@ -99,16 +101,49 @@ TEST(FeatureMatcher, UnrelatedImagesGiveNoMatches) {
 
 TEST(FeatureMatcher, VerifiedPixelMatchesFollowTheHomography) {
   const Pair p = nearbyPair(14);
-  const FeatureMatcherConfig config;
-  const auto pixels = matchKeypoints(extractKeypoints(p.a.rgb, config), extractKeypoints(p.b.rgb, config), config);
-  ASSERT_GE(pixels.size(), static_cast<std::size_t>(config.min_inliers));
-  const cv::Matx33d h = test::nearbyView();
-  int close = 0;
-  for (const auto& m : pixels) {
-    const cv::Vec3d q = h * cv::Vec3d(m.source.x(), m.source.y(), 1.0);
-    close += std::hypot(q[0] / q[2] - m.target.x(), q[1] / q[2] - m.target.y()) < 3.0;
+  for (const double scale : {1.0, 0.6, 0.5}) {
+    FeatureMatcherConfig config;
+    config.detect_scale = scale;
+    const auto pixels = matchKeypoints(extractKeypoints(p.a.rgb, config), extractKeypoints(p.b.rgb, config), config);
+    ASSERT_GE(pixels.size(), static_cast<std::size_t>(config.min_inliers)) << scale;
+    const cv::Matx33d h = test::nearbyView();
+    int close = 0;
+    for (const auto& m : pixels) {
+      const cv::Vec3d q = h * cv::Vec3d(m.source.x(), m.source.y(), 1.0);
+      close += std::hypot(q[0] / q[2] - m.target.x(), q[1] / q[2] - m.target.y()) < 3.0;
+    }
+    EXPECT_GE(close, 0.95 * pixels.size()) << scale;
   }
-  EXPECT_GE(close, 0.95 * pixels.size());
+}
+
+// Keypoints found on the resized image are mapped back onto the image's own pixels: the
+// same image extracted at full size and resized matches itself at the identity, without a
+// bias (a half-pixel convention slip shows as a median offset of 0.1-0.25 px).
+TEST(FeatureMatcher, DetectScaleMapsKeypointsBackToImagePixels) {
+  const auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  const FeatureMatcherConfig full;
+  for (const std::uint64_t seed : {17u, 18u})
+    for (const double scale : {0.75, 0.6, 0.5}) {
+      const auto scene = test::rectangleScene(seed);
+      FeatureMatcherConfig resized;
+      resized.detect_scale = scale;
+      const auto pixels =
+          matchKeypoints(extractKeypoints(scene.rgb, full), extractKeypoints(scene.rgb, resized), full);
+      ASSERT_GE(pixels.size(), 50u) << scale;
+      std::vector<double> dx, dy;
+      int close = 0;
+      for (const auto& m : pixels) {
+        dx.push_back(m.target.x() - m.source.x());
+        dy.push_back(m.target.y() - m.source.y());
+        close += (m.target - m.source).norm() < 1.5;
+      }
+      EXPECT_GE(close, 0.8 * static_cast<double>(pixels.size())) << scale;
+      EXPECT_LT(std::abs(median(dx)), 0.06) << "median x offset, scale " << scale << ", seed " << seed;
+      EXPECT_LT(std::abs(median(dy)), 0.06) << "median y offset, scale " << scale << ", seed " << seed;
+    }
 }
 
 TEST(FeatureMatcher, CapsKeypointsAndIsDeterministic) {

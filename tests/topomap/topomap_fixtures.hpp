@@ -44,6 +44,10 @@ inline GtFixture makeClassicalFixture(int images = 40, std::uint64_t seed = 1) {
   MapMetadata meta;
   meta.perception = perception::perceptionPreset("classical");
   meta.perception.segmenter = perception::Backend::kGt;
+  // The run's only texture is 6-pixel stripes, the same on every object, and the corners of
+  // flat objects: at the default detect_scale (0.6) they blur to 3.6 pixels and too few
+  // distinct keypoints remain. These tests are about the localiser, so SIFT sees full size.
+  meta.perception.classical.matcher.detect_scale = 1.0;
   f.matcher = perception::makeFeatureMatcher(meta.perception.classical.matcher);
   meta.camera.width = c.width;
   meta.camera.height = c.height;

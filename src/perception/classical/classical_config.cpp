@@ -40,6 +40,8 @@ void FeatureMatcherConfig::validate(const ConfigKey& key) const {
           key("orb_fast_threshold"), orb_fast_threshold);
   require(orb_patch_size >= 7 && orb_patch_size <= 63, "{} = {}: expected in [7, 63]", key("orb_patch_size"),
           orb_patch_size);
+  require(finite(detect_scale) && detect_scale >= 0.25 && detect_scale <= 1.0, "{} = {}: expected in [0.25, 1]",
+          key("detect_scale"), detect_scale);
   require(finite(ratio) && ratio > 0.0 && ratio <= 1.0, "{} = {}: expected in (0, 1]", key("ratio"), ratio);
   require(finite(ransac_threshold_px) && ransac_threshold_px > 0.0, "{} = {}: expected > 0", key("ransac_threshold_px"),
           ransac_threshold_px);

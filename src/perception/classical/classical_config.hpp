@@ -41,6 +41,11 @@ struct FeatureMatcherConfig {
   double sift_contrast_threshold = 0.01;  // SIFT DoG contrast threshold (OpenCV default 0.04: too few at 320×240)
   int orb_fast_threshold = 10;    // ORB FAST threshold, grey levels (OpenCV default 20)
   int orb_patch_size = 31;        // ORB descriptor patch and border margin, pixels (OpenCV default 31)
+  // Keypoints are detected on the image resized by this factor and mapped back. SIFT's cost goes
+  // with the square: OpenCV's SIFT doubles its input for the first octave, which at 320×240 is
+  // finer than the camera resolves. 0.6 costs 0.43 of full size for 3 points of association
+  // recall, no precision and no localisation (docs/perception.md).
+  double detect_scale = 0.6;
   double ratio = 0.8;             // Lowe ratio: best / second-best descriptor distance below this
   double ransac_threshold_px = 2.0;  // epipolar distance of a fundamental-matrix inlier, pixels
   double ransac_confidence = 0.999;  // RANSAC confidence
@@ -55,6 +60,7 @@ struct FeatureMatcherConfig {
     v("sift_contrast_threshold", sift_contrast_threshold, "SIFT DoG contrast threshold");
     v("orb_fast_threshold", orb_fast_threshold, "ORB FAST corner threshold, grey levels");
     v("orb_patch_size", orb_patch_size, "ORB descriptor patch size = border without keypoints, pixels");
+    v("detect_scale", detect_scale, "image scale keypoints are detected at (0.5 = half size, ~4x cheaper SIFT)");
     v("ratio", ratio, "Lowe ratio test threshold");
     v("ransac_threshold_px", ransac_threshold_px, "fundamental-matrix RANSAC inlier distance, pixels");
     v("ransac_confidence", ransac_confidence, "RANSAC confidence");

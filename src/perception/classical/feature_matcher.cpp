@@ -71,7 +71,24 @@ KeypointFeatures extractKeypoints(const cv::Mat& rgb, const FeatureMatcherConfig
   f.feature = config.feature;
   f.width = rgb.cols;
   f.height = rgb.rows;
-  makeDetector(config)->detectAndCompute(gray, cv::noArray(), f.keypoints, f.descriptors);
+  if (config.detect_scale < 1.0) {
+    cv::Mat small;
+    cv::resize(gray, small, cv::Size(), config.detect_scale, config.detect_scale, cv::INTER_AREA);
+    makeDetector(config)->detectAndCompute(small, cv::noArray(), f.keypoints, f.descriptors);
+    // Back to the image's pixels: pixel centres sit at (i + 0.5) / scale − 0.5. OpenCV's SIFT
+    // reports its points a quarter pixel of its input too far right and down (it halves the
+    // coordinates of its doubled first octave), so it is given the same quarter pixel at
+    // full size, as if the whole image had been searched.
+    const float c = config.feature == FeatureKind::kSift ? 0.25f : 0.5f;
+    const float sx = static_cast<float>(gray.cols) / static_cast<float>(small.cols);
+    const float sy = static_cast<float>(gray.rows) / static_cast<float>(small.rows);
+    for (cv::KeyPoint& k : f.keypoints) {
+      k.pt = {(k.pt.x + c) * sx - c, (k.pt.y + c) * sy - c};
+      k.size *= sx;
+    }
+  } else {
+    makeDetector(config)->detectAndCompute(gray, cv::noArray(), f.keypoints, f.descriptors);
+  }
   // SIFT may return a few more than asked (ties at the cut); keep the strongest, deterministically.
   if (static_cast<int>(f.keypoints.size()) > config.max_keypoints) {
     std::vector<int> order(f.keypoints.size());
