@@ -4,6 +4,7 @@
 // what this benchmark gives (runs are deterministic); each says why it is that number.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <map>
 
 #include "eval/evaluation.hpp"
@@ -14,20 +15,30 @@
 namespace tango::eval {
 namespace {
 
+// Successes, runs and results of one evaluation, per goal-source/controller group.
+struct Counts {
+  std::map<std::string, int> successes, runs;
+  std::map<std::string, EpisodeResult> by_run;  // group/episode
+};
+
+Counts countResults(const std::filesystem::path& results) {
+  Counts n;
+  for (const auto& r : readResults(results)) {
+    const std::string group = enumName(r.key.goal_source) + "/" + enumName(r.key.controller);
+    n.successes[group] += r.success() ? 1 : 0;
+    ++n.runs[group];
+    n.by_run[group + "/" + r.key.episode_id] = r;
+    EXPECT_NE(r.outcome, Outcome::kError) << r.error;
+  }
+  return n;
+}
+
 TEST(BenchmarkPin, SuccessCountsPerControllerAndGoalSource) {
   const auto dir = test::tempDir("pin");
   EvalConfig c = test::shortRunConfig({"gt-metric", "gt-topological"}, 500);
   c.threads = 2;
   evaluateDataset(test::makeSmallDataset("pin_dataset", 3, 1), dir / "ev", c, false);
-  std::map<std::string, int> successes, runs;
-  std::map<std::string, EpisodeResult> by_run;
-  for (const auto& r : readResults(dir / "ev/results.jsonl")) {
-    const std::string group = enumName(r.key.goal_source) + "/" + enumName(r.key.controller);
-    successes[group] += r.success() ? 1 : 0;
-    ++runs[group];
-    by_run[group + "/" + r.key.episode_id] = r;
-    EXPECT_NE(r.outcome, Outcome::kError) << r.error;
-  }
+  auto [successes, runs, by_run] = countResults(dir / "ev/results.jsonl");
   for (const auto& [group, n] : runs) EXPECT_EQ(n, 3) << group;
   // With the simulator's goal costs both controllers reach all three goals from 3 m.
   EXPECT_EQ(successes["gt-metric/robohop"], 3);
@@ -51,6 +62,41 @@ TEST(BenchmarkPin, SuccessCountsPerControllerAndGoalSource) {
       (g.controller == nav::ControllerKind::kTango ? tango_spl : robohop_spl) = g.mean_spl;
   EXPECT_GT(robohop_spl, 0.95);
   EXPECT_LT(tango_spl, robohop_spl - 0.1);
+}
+
+// The same houses with no ground truth: classical perception (graph segments, SIFT
+// matching, depth-plane traversability), known and unknown start image.
+TEST(BenchmarkPin, NoGtSuccessCountsPerControllerAndStartImage) {
+  const auto dir = test::tempDir("pin_nogt");
+  const auto dataset = test::makeSmallDataset("pin_dataset", 3, 1);
+  for (const StartImage start : {StartImage::kKnown, StartImage::kUnknown}) {
+    EvalConfig c = test::shortRunConfig({"no-gt"}, 500);
+    c.threads = 2;
+    c.start_image = start;
+    const auto out = dir / enumName(start);
+    evaluateDataset(dataset, out, c, false);
+    auto [successes, runs, by_run] = countResults(out / "results.jsonl");
+    for (const auto& [group, n] : runs) EXPECT_EQ(n, 3) << group;
+    const EpisodeResult& robohop_house2 = by_run.at("no-gt/robohop/house0002_ep00_chair_90");
+    // TANGO reaches all three from either start; the localiser keeps it placed (house 2:
+    // 2 of its 67 steps lost, the rest none).
+    EXPECT_EQ(successes["no-gt/tango"], 3) << enumName(start);
+    for (const auto& [run, r] : by_run)
+      if (run.starts_with("no-gt/tango/")) EXPECT_LE(r.lost_fraction, 0.05) << run;
+    if (start == StartImage::kKnown) {
+      // So does RoboHop from the known start image, never lost.
+      EXPECT_EQ(successes["no-gt/robohop"], 3);
+      EXPECT_EQ(robohop_house2.lost_fraction, 0.0);
+    } else {
+      // From the unknown start the belief begins from the place search, not peaked at the
+      // start image: RoboHop's estimates in house 2 part from the known-start run at step 8,
+      // a relocalisation at step 52 jumps from image 40 to 44, and it is lost in 47 % of its
+      // steps and runs out of them.
+      EXPECT_EQ(successes["no-gt/robohop"], 2);
+      EXPECT_EQ(robohop_house2.outcome, Outcome::kExceededSteps);
+      EXPECT_GT(robohop_house2.lost_fraction, 0.3);
+    }
+  }
 }
 
 }  // namespace
