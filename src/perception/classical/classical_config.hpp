@@ -44,7 +44,8 @@ struct FeatureMatcherConfig {
   // Keypoints are detected on the image resized by this factor and mapped back. SIFT's cost goes
   // with the square: OpenCV's SIFT doubles its input for the first octave, which at 320×240 is
   // finer than the camera resolves. 0.6 costs 0.43 of full size for 3 points of association
-  // recall, no precision and no localisation (docs/perception.md).
+  // recall and no precision or teach-path localisation, but the robot's own views off the path
+  // are lost about twice as often (docs/perception.md).
   double detect_scale = 0.6;
   double ratio = 0.8;             // Lowe ratio: best / second-best descriptor distance below this
   double ransac_threshold_px = 2.0;  // epipolar distance of a fundamental-matrix inlier, pixels

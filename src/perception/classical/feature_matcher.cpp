@@ -71,23 +71,22 @@ KeypointFeatures extractKeypoints(const cv::Mat& rgb, const FeatureMatcherConfig
   f.feature = config.feature;
   f.width = rgb.cols;
   f.height = rgb.rows;
-  if (config.detect_scale < 1.0) {
-    cv::Mat small;
-    cv::resize(gray, small, cv::Size(), config.detect_scale, config.detect_scale, cv::INTER_AREA);
-    makeDetector(config)->detectAndCompute(small, cv::noArray(), f.keypoints, f.descriptors);
+  cv::Mat searched = gray;
+  if (config.detect_scale < 1.0)
+    cv::resize(gray, searched, cv::Size(), config.detect_scale, config.detect_scale, cv::INTER_AREA);
+  makeDetector(config)->detectAndCompute(searched, cv::noArray(), f.keypoints, f.descriptors);
+  if (searched.cols != gray.cols || searched.rows != gray.rows) {
     // Back to the image's pixels: pixel centres sit at (i + 0.5) / scale − 0.5. OpenCV's SIFT
     // reports its points a quarter pixel of its input too far right and down (it halves the
     // coordinates of its doubled first octave), so it is given the same quarter pixel at
     // full size, as if the whole image had been searched.
     const float c = config.feature == FeatureKind::kSift ? 0.25f : 0.5f;
-    const float sx = static_cast<float>(gray.cols) / static_cast<float>(small.cols);
-    const float sy = static_cast<float>(gray.rows) / static_cast<float>(small.rows);
+    const float sx = static_cast<float>(gray.cols) / static_cast<float>(searched.cols);
+    const float sy = static_cast<float>(gray.rows) / static_cast<float>(searched.rows);
     for (cv::KeyPoint& k : f.keypoints) {
       k.pt = {(k.pt.x + c) * sx - c, (k.pt.y + c) * sy - c};
       k.size *= sx;
     }
-  } else {
-    makeDetector(config)->detectAndCompute(gray, cv::noArray(), f.keypoints, f.descriptors);
   }
   // SIFT may return a few more than asked (ties at the cut); keep the strongest, deterministically.
   if (static_cast<int>(f.keypoints.size()) > config.max_keypoints) {
