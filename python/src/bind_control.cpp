@@ -82,7 +82,8 @@ void bindControl(py::module_& parent) {
       .value("TOO_FEW_FREE_CELLS", StepReason::kTooFewFreeCells)
       .value("PATH_TOO_SHORT", StepReason::kPathTooShort)
       .value("GOAL_WITHOUT_DEPTH", StepReason::kGoalWithoutDepth)
-      .value("ROBOHOP_ONLY", StepReason::kRoboHopOnly);
+      .value("ROBOHOP_ONLY", StepReason::kRoboHopOnly)
+      .value("LOST_TURN", StepReason::kLostTurn);
 
   py::class_<SegmentCost>(m, "SegmentCost", "A segment as RoboHop sees it: path-length cost and centroid (x = col, y = row).")
       .def(py::init([](double cost, double x, double y) { return SegmentCost{cost, x, y}; }), py::arg("cost"),

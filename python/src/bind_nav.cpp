@@ -143,6 +143,7 @@ void bindNav(py::module_& parent) {
   py::module_ m = parent.def_submodule("nav", "The Navigator: one step per camera frame, as a robot drives it.");
 
   bindConfig<VelocityConfig>(m, "VelocityConfig", "Limits of the velocity command.");
+  bindConfig<LostRecoveryConfig>(m, "LostRecoveryConfig", "Turning in place after a lost stretch.");
   bindConfig<NavigatorConfig>(m, "NavigatorConfig", "Everything a Navigator runs with.");
   m.def(
       "load_navigator_config",

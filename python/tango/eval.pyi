@@ -32,6 +32,7 @@ class EvalConfig:
     map: tango.topomap.MapBuildConfig
     topological: tango.topomap.TopologicalGoalConfig
     gt_metric: tango.topomap.GtMetricConfig
+    lost_recovery: tango.nav.LostRecoveryConfig
     render: tango.sim.RenderConfig
     def to_dict(self) -> dict: ...
     @staticmethod

@@ -42,6 +42,7 @@ enum class StepReason {
   kPathTooShort,      // goal cell = start cell, path of <= 1 cell (docs/reference.md §11.8 (b))
   kGoalWithoutDepth,  // fixed mode: the farthest goal pixel has no depth
   kRoboHopOnly,       // the RoboHop controller alone
+  kLostTurn,          // no controller: the Navigator turns in place after a lost stretch (nav/lost_recovery.hpp)
 };
 
 const char* toString(ActingController acting);

@@ -24,6 +24,7 @@ const char* toString(StepReason reason) {
     case StepReason::kPathTooShort: return "path_too_short";
     case StepReason::kGoalWithoutDepth: return "goal_without_depth";
     case StepReason::kRoboHopOnly: return "robohop_only";
+    case StepReason::kLostTurn: return "lost_turn";
   }
   return "?";
 }

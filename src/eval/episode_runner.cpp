@@ -53,6 +53,7 @@ nav::NavigatorConfig navigatorConfig(const EvalConfig& config, const RunKey& key
   n.gt_metric = config.gt_metric;
   n.tango = config.tango;
   n.robohop = config.robohop;
+  n.lost_recovery = config.lost_recovery;
   n.arrive_distance_m = config.success_distance_m;
   return n;
 }

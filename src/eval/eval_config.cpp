@@ -33,6 +33,7 @@ void EvalConfig::validate(const ConfigKey& key) const {
   map.validate(key / "map");
   topological.validate(key / "topological");
   gt_metric.validate(key / "gt_metric");
+  lost_recovery.validate(key / "lost_recovery");
   render.validate(key / "render");
 }
 

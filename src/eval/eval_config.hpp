@@ -8,6 +8,7 @@
 #include "core/config_key.hpp"
 #include "core/enum_names.hpp"
 #include "eval/eval_modes.hpp"
+#include "nav/lost_recovery.hpp"
 #include "nav/nav_modes.hpp"
 #include "perception/perception_config.hpp"
 #include "sim/difficulty.hpp"
@@ -42,6 +43,7 @@ struct EvalConfig {
   topomap::MapBuildConfig map;
   topomap::TopologicalGoalConfig topological;
   topomap::GtMetricConfig gt_metric;
+  nav::LostRecoveryConfig lost_recovery;  // no-gt: turn in place after a lost stretch
   sim::RenderConfig render;
 
   void validate(const ConfigKey& key = {}) const;
@@ -68,6 +70,7 @@ struct EvalConfig {
     v("map", map, "map building for gt-topological and no-gt (docs/reference.md §7)");
     v("topological", topological, "localiser and planner (docs/reference.md §8-9)");
     v("gt_metric", gt_metric, "gt-metric goal masks (docs/reference.md §10.1)");
+    v("lost_recovery", lost_recovery, "turn in place after a lost stretch (the Navigator's)");
     v("render", render, "simulator shading");
   }
 };

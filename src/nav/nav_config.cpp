@@ -22,6 +22,7 @@ void NavigatorConfig::validate(const ConfigKey& key) const {
   tango.validate(key / "tango");
   robohop.validate(key / "robohop");
   velocity.validate(key / "velocity");
+  lost_recovery.validate(key / "lost_recovery");
   require(std::isfinite(arrive_distance_m) && arrive_distance_m > 0.0 && arrive_distance_m < 100.0,
           "{} = {}: expected in (0, 100)", key("arrive_distance_m"), arrive_distance_m);
 }

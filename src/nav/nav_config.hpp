@@ -8,6 +8,7 @@
 #include "control/controller_config.hpp"
 #include "core/camera.hpp"
 #include "core/config_key.hpp"
+#include "nav/lost_recovery.hpp"
 #include "nav/nav_modes.hpp"
 #include "perception/perception_config.hpp"
 #include "topomap/gt_metric.hpp"
@@ -42,6 +43,7 @@ struct NavigatorConfig {
                                                // frames without timestamps
   control::RoboHopConfig robohop;              // RoboHop controller (controller = robohop)
   VelocityConfig velocity;
+  LostRecoveryConfig lost_recovery;  // turn in place after a lost stretch (lost_recovery.hpp)
   double arrive_distance_m = 1.0;  // arrived: the goal object seen at most this far, planar depth, metres
 
   void validate(const ConfigKey& key = {}) const;
@@ -56,6 +58,7 @@ struct NavigatorConfig {
     v("tango", tango, "TANGO controller (docs/reference.md §11)");
     v("robohop", robohop, "RoboHop controller (docs/reference.md §12)");
     v("velocity", velocity, "velocity command limits");
+    v("lost_recovery", lost_recovery, "turn in place after a lost stretch");
     v("arrive_distance_m", arrive_distance_m, "arrived when the goal object is this close by depth, metres");
   }
 };

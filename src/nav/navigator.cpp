@@ -52,6 +52,7 @@ Navigator::Navigator(NavigatorConfig config, std::shared_ptr<const NavMap> map, 
         config_.perception, perception::PerceptionContext{config_.camera, context_.categories, std::nullopt});
   intrinsics_ = Intrinsics::fromConfig(config_.camera);
   controller_ = makeLocalController(config_, control::controllerIntrinsics(config_.camera, config_.tango.reference_compat));
+  recovery_ = LostRecovery(config_.lost_recovery);
   setGoal(goal, start_image);
 }
 
@@ -62,12 +63,14 @@ void Navigator::setGoal(const NavGoal& goal, std::optional<int> start_image) {
   goal_ = goal;
   resolved_ = resolved;
   controller_->reset();
+  recovery_.reset();
   last_timestamp_s_.reset();
 }
 
 void Navigator::reset(std::optional<int> start_image) {
   source_->reset(start_image);
   controller_->reset();
+  recovery_.reset();
   last_timestamp_s_.reset();
 }
 
@@ -132,7 +135,14 @@ NavStep Navigator::step(const NavFrame& frame) {
   else
     input.instances = obs.instances;
   input.dt_s = dt;
-  out.control = controller_->step(input);
+  if (const auto turn = recovery_.step(goal.status == LocalizationStatus::kLost)) {
+    out.control.command = *turn;
+    out.control.acting = control::ActingController::kNone;
+    out.control.reason = control::StepReason::kLostTurn;
+  } else {
+    out.control = controller_->step(input);
+    recovery_.observe(out.control.command);
+  }
 
   out.displacement = out.control.command;
   out.velocity = velocityCommand(out.displacement, dt, config_.velocity);

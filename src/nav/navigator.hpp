@@ -20,6 +20,7 @@
 #include "core/categories.hpp"
 #include "nav/goal_source.hpp"
 #include "nav/local_controller.hpp"
+#include "nav/lost_recovery.hpp"
 #include "nav/nav_config.hpp"
 #include "nav/nav_frame.hpp"
 #include "nav/nav_goal.hpp"
@@ -95,6 +96,7 @@ class Navigator {
   std::optional<Intrinsics> frame_intrinsics_;  // of the last frame (none: the config camera's)
   Intrinsics intrinsics_;                       // physical intrinsics of the current camera
   std::optional<double> last_timestamp_s_;
+  LostRecovery recovery_;
 };
 
 // The median of `depth` (CV_32FC1, 0 = none) over the nonzero pixels of `mask`; none when

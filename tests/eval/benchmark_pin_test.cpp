@@ -65,36 +65,50 @@ TEST(BenchmarkPin, SuccessCountsPerControllerAndGoalSource) {
 }
 
 // The same houses with no ground truth: classical perception (graph segments, SIFT
-// matching, depth-plane traversability), known and unknown start image.
+// matching, depth-plane traversability), known and unknown start image, with the
+// Navigator's lost recovery (turning in place after 5 lost steps, the default) and, from
+// the unknown start, without it (after_steps = 0, the reference's behaviour).
 TEST(BenchmarkPin, NoGtSuccessCountsPerControllerAndStartImage) {
   const auto dir = test::tempDir("pin_nogt");
   const auto dataset = test::makeSmallDataset("pin_dataset", 3, 1);
-  for (const StartImage start : {StartImage::kKnown, StartImage::kUnknown}) {
+  struct Setup {
+    StartImage start;
+    int recovery_after;
+    const char* name;
+  };
+  for (const Setup& setup : {Setup{StartImage::kKnown, 5, "known"}, Setup{StartImage::kUnknown, 5, "unknown"},
+                             Setup{StartImage::kUnknown, 0, "unknown_no_recovery"}}) {
     EvalConfig c = test::shortRunConfig({"no-gt"}, 500);
     c.threads = 2;
-    c.start_image = start;
-    const auto out = dir / enumName(start);
+    c.start_image = setup.start;
+    c.lost_recovery.after_steps = setup.recovery_after;
+    const auto out = dir / setup.name;
     evaluateDataset(dataset, out, c, false);
     auto [successes, runs, by_run] = countResults(out / "results.jsonl");
     for (const auto& [group, n] : runs) EXPECT_EQ(n, 3) << group;
     const EpisodeResult& robohop_house2 = by_run.at("no-gt/robohop/house0002_ep00_chair_90");
     // TANGO reaches all three from either start; the localiser keeps it placed (house 2:
-    // 2 of its 67 steps lost, the rest none).
-    EXPECT_EQ(successes["no-gt/tango"], 3) << enumName(start);
+    // 2 of its 67 steps lost, the rest none), so recovery never acts for it.
+    EXPECT_EQ(successes["no-gt/tango"], 3) << setup.name;
     for (const auto& [run, r] : by_run)
-      if (run.starts_with("no-gt/tango/")) EXPECT_LE(r.lost_fraction, 0.05) << run;
-    if (start == StartImage::kKnown) {
+      if (run.starts_with("no-gt/tango/")) EXPECT_LE(r.lost_fraction, 0.05) << setup.name << " " << run;
+    if (setup.start == StartImage::kKnown) {
       // So does RoboHop from the known start image, never lost.
       EXPECT_EQ(successes["no-gt/robohop"], 3);
       EXPECT_EQ(robohop_house2.lost_fraction, 0.0);
-    } else {
+    } else if (setup.recovery_after == 0) {
       // From the unknown start the belief begins from the place search, not peaked at the
       // start image: RoboHop's estimates in house 2 part from the known-start run at step 8,
-      // a relocalisation at step 52 jumps from image 40 to 44, and it is lost in 47 % of its
-      // steps and runs out of them.
+      // a relocalisation at step 52 jumps from image 40 to 44, and without recovery it
+      // drives on lost (47 % of its steps) and runs out of them.
       EXPECT_EQ(successes["no-gt/robohop"], 2);
       EXPECT_EQ(robohop_house2.outcome, Outcome::kExceededSteps);
       EXPECT_GT(robohop_house2.lost_fraction, 0.3);
+    } else {
+      // With recovery it turns in place after 5 lost steps, finds a view that matches and
+      // reaches the chair, lost in 14 % of its steps.
+      EXPECT_EQ(successes["no-gt/robohop"], 3);
+      EXPECT_LT(robohop_house2.lost_fraction, 0.2);
     }
   }
 }
