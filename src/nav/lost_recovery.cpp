@@ -19,11 +19,9 @@ void LostRecovery::reset() {
   lost_steps_ = 0;
   turned_rad_ = 0;
   side_ = 1.0;
-  localized_ = true;
 }
 
 std::optional<Command> LostRecovery::step(bool lost) {
-  localized_ = !lost;
   if (!lost || config_.after_steps == 0) {
     lost_steps_ = 0;
     turned_rad_ = 0;
@@ -38,8 +36,8 @@ std::optional<Command> LostRecovery::step(bool lost) {
   return Command{0.0, side_ * config_.turn_rad};
 }
 
-void LostRecovery::observe(const Command& command) {
-  if (localized_ && command.yaw_rad != 0.0) side_ = command.yaw_rad > 0.0 ? 1.0 : -1.0;
+void LostRecovery::observe(bool lost, const Command& command) {
+  if (!lost && command.yaw_rad != 0.0) side_ = command.yaw_rad > 0.0 ? 1.0 : -1.0;
 }
 
 }  // namespace tango::nav

@@ -35,15 +35,15 @@ class LostRecovery {
   // This step's turn in place, or none (the controller drives). `lost`: this step's
   // localisation found nothing.
   std::optional<Command> step(bool lost);
-  // The command the controller gave this step (its turns choose the recovery's side).
-  void observe(const Command& command);
+  // The command the controller gave this step, `lost` as for step(): the turns it gives
+  // while localised choose the recovery's side.
+  void observe(bool lost, const Command& command);
 
  private:
   LostRecoveryConfig config_;
   int lost_steps_ = 0;      // in a row, since the last match or the last turn given up
   double turned_rad_ = 0;   // by this turn
   double side_ = 1.0;       // +1 right, -1 left: the last localised turn's side
-  bool localized_ = true;   // this step
 };
 
 }  // namespace tango::nav

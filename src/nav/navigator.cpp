@@ -135,13 +135,14 @@ NavStep Navigator::step(const NavFrame& frame) {
   else
     input.instances = obs.instances;
   input.dt_s = dt;
-  if (const auto turn = recovery_.step(goal.status == LocalizationStatus::kLost)) {
+  const bool lost = goal.status == LocalizationStatus::kLost;
+  if (const auto turn = recovery_.step(lost)) {
     out.control.command = *turn;
     out.control.acting = control::ActingController::kNone;
     out.control.reason = control::StepReason::kLostTurn;
   } else {
     out.control = controller_->step(input);
-    recovery_.observe(out.control.command);
+    recovery_.observe(lost, out.control.command);
   }
 
   out.displacement = out.control.command;

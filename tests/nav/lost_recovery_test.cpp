@@ -49,10 +49,10 @@ TEST(LostRecovery, AMatchEndsTheTurnAndRestartsTheCount) {
 TEST(LostRecovery, TurnsToTheSideTheRobotLastTurnedWhileLocalised) {
   LostRecovery r(turnAfter(1));
   EXPECT_FALSE(r.step(false));
-  r.observe({0.05, 0.0});  // straight on: keeps the side
-  r.observe({0.05, -0.1});  // localised, turning left
+  r.observe(false, {0.05, 0.0});   // straight on: keeps the side
+  r.observe(false, {0.05, -0.1});  // localised, turning left
   EXPECT_FALSE(r.step(true));
-  r.observe({0.05, 0.3});  // lost: the controller heads for the farthest point, which says nothing
+  r.observe(true, {0.05, 0.3});  // lost: the controller heads for the farthest point, which says nothing
   const auto turn = r.step(true);
   ASSERT_TRUE(turn);
   EXPECT_EQ(turn->yaw_rad, -0.5);
