@@ -273,7 +273,7 @@ void BM_ClassicalNoGtParts(benchmark::State& state) {
     lap(kSegment);
     const auto features = map->matcher().extract(obs, segments);
     lap(kFeatures);
-    const topomap::LocalizeResult loc = localizer->localize(obs, *features, segments);
+    const topomap::LocalizeResult loc = localizer->localize(obs, features, segments);
     lap(kLocalize);
     const topomap::GoalMask mask = topomap::topologicalGoalMask(segments, loc.matches, planner, loc.lost());
     lap(kGoalMask);

@@ -76,7 +76,7 @@ void BM_GoalStepExcludingPerception(benchmark::State& state) {
       j = 0;
       state.ResumeTiming();
     }
-    benchmark::DoNotOptimize(source->step(*f.view_features[j], f.view_segments[j]));
+    benchmark::DoNotOptimize(source->step(f.view_features[j], f.view_segments[j]));
     ++j;
   }
 }

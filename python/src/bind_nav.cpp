@@ -201,7 +201,7 @@ void bindNav(py::module_& parent) {
       .def_readonly("velocity", &NavStep::velocity)
       .def_readonly("dt_s", &NavStep::dt_s)
       .def_property_readonly("localization", [](const NavStep& s) { return enumName(s.localization); },
-                             "localized | relocalized | lost")
+                             "localized | relocalized | tracked | lost")
       .def_property_readonly("image", [](const NavStep& s) { return orNone(s.image); }, "teach-image estimate")
       .def_property_readonly("path_length", [](const NavStep& s) { return orNone(s.path_length); })
       .def_property_readonly("goal_distance_m", [](const NavStep& s) { return orNone(s.goal_distance_m); })

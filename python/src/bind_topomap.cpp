@@ -231,6 +231,7 @@ void bindTopomap(py::module_& parent) {
   py::enum_<LocalizeStatus>(m, "LocalizeStatus")
       .value("LOCALIZED", LocalizeStatus::kLocalized)
       .value("RELOCALIZED", LocalizeStatus::kRelocalized)
+      .value("TRACKED", LocalizeStatus::kTracked)
       .value("LOST", LocalizeStatus::kLost)
       .value("NO_SEGMENTS", LocalizeStatus::kNoSegments);
   py::class_<NodeMatch>(m, "NodeMatch").def_readonly("query_segment", &NodeMatch::query_segment).def_readonly("node", &NodeMatch::node);

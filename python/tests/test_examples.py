@@ -45,4 +45,4 @@ def test_habitat_loop_builds_its_navigator_without_habitat(world, tmp_path):
     obs = world.renderer.render(world.episode.teach_poses[0], robot)
     rgba = np.dstack([obs.rgb, np.full(obs.rgb.shape[:2], 255, np.uint8)])  # habitat's color sensor
     step = navigator.step(rgba, depth=obs.depth, timestamp=0.0)
-    assert step.velocity.linear_m_s > 0 and step.localization in ("localized", "relocalized", "lost")
+    assert step.velocity.linear_m_s > 0 and step.localization in ("localized", "relocalized", "tracked", "lost")

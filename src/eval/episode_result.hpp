@@ -47,6 +47,7 @@ struct EpisodeResult {
   int collisions = 0;
   double fallback_fraction = 0;  // steps on the RoboHop fallback / steps (TANGO only)
   double lost_fraction = 0;      // steps the localiser reported lost (no-gt)
+  double tracked_fraction = 0;   // steps it tracked from the previous view, no map match (no-gt)
   double wall_time_s = 0;
   Provenance provenance;
 

@@ -34,6 +34,7 @@ struct GroupStats {
   double mean_collisions = 0;
   double mean_fallback_fraction = 0;
   double mean_lost_fraction = 0;
+  double mean_tracked_fraction = 0;
 };
 
 std::vector<GroupStats> groupResults(const std::vector<EpisodeResult>& results);

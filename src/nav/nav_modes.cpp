@@ -21,6 +21,7 @@ const EnumNames<GoalSourceKind>& enumNames(GoalSourceKind) {
 const EnumNames<LocalizationStatus>& enumNames(LocalizationStatus) {
   static const EnumNames<LocalizationStatus> k("localization", {{LocalizationStatus::kLocalized, "localized"},
                                                                 {LocalizationStatus::kRelocalized, "relocalized"},
+                                                                {LocalizationStatus::kTracked, "tracked"},
                                                                 {LocalizationStatus::kLost, "lost"}});
   return k;
 }

@@ -20,6 +20,7 @@ enum class GoalSourceKind { kGtMetric, kGtTopological, kTopological };
 enum class LocalizationStatus {
   kLocalized,    // matched in the window around the previous estimate (gt sources: a map object is visible)
   kRelocalized,  // matched after widening the window
+  kTracked,      // no map match; the view's segments inherit the previous view's map nodes
   kLost,         // no match (or no segment): the previous estimate is kept
 };
 

@@ -135,14 +135,16 @@ NavStep Navigator::step(const NavFrame& frame) {
   else
     input.instances = obs.instances;
   input.dt_s = dt;
-  const bool lost = goal.status == LocalizationStatus::kLost;
-  if (const auto turn = recovery_.step(lost)) {
+  // Tracked views have goal costs but no map match: the recovery counts them as lost, so
+  // tracking steers the first steps of a lost stretch and cannot postpone the turn.
+  const bool unmatched = goal.status == LocalizationStatus::kLost || goal.status == LocalizationStatus::kTracked;
+  if (const auto turn = recovery_.step(unmatched)) {
     out.control.command = *turn;
     out.control.acting = control::ActingController::kNone;
     out.control.reason = control::StepReason::kLostTurn;
   } else {
     out.control = controller_->step(input);
-    recovery_.observe(lost, out.control.command);
+    recovery_.observe(unmatched, out.control.command);
   }
 
   out.displacement = out.control.command;

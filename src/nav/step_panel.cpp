@@ -95,7 +95,7 @@ cv::Mat composeStepPanel(const StepPanelInputs& in) {
 
 cv::Mat navStepPanel(const NavStep& step, const cv::Mat& rgb, const cv::Mat& instances, const control::BevConfig& bev,
                      const std::string& caption, const cv::Mat& teach_rgb) {
-  StepPanelInputs panel{rgb, cv::Mat(), step.goal.costs, step.traversable, cv::Mat(), caption};
+  StepPanelInputs panel{rgb, cv::Mat(), step.goal.costs, step.traversable, cv::Mat(), caption, cv::Mat(), {}};
   if (step.image) {
     panel.teach_rgb = teach_rgb;
     panel.teach_caption = fmt::format("localised: teach image {}", *step.image);

@@ -29,6 +29,7 @@ class TopologicalSource final : public GoalSource {
     switch (loc.status) {
       case topomap::LocalizeStatus::kLocalized: out.status = LocalizationStatus::kLocalized; break;
       case topomap::LocalizeStatus::kRelocalized: out.status = LocalizationStatus::kRelocalized; break;
+      case topomap::LocalizeStatus::kTracked: out.status = LocalizationStatus::kTracked; break;
       case topomap::LocalizeStatus::kLost:
       case topomap::LocalizeStatus::kNoSegments: out.status = LocalizationStatus::kLost; break;
     }

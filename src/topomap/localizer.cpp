@@ -29,6 +29,7 @@ void LocalizerConfig::validate(const ConfigKey& key) const {
   require(place_candidates >= 0 && place_candidates <= 1000, "{} = {}: expected in [0, 1000]", key("place_candidates"),
           place_candidates);
   require(place_min_matches >= 1, "{} = {}: expected >= 1", key("place_min_matches"), place_min_matches);
+  require(track_steps >= 0 && track_steps <= 1000, "{} = {}: expected in [0, 1000]", key("track_steps"), track_steps);
   require(history_size >= 1, "{} = {}: expected >= 1", key("history_size"), history_size);
   require(motion_backward_images >= 0 && motion_backward_images <= 100,
           "{} = {}: expected in [0, 100]", key("motion_backward_images"), motion_backward_images);
@@ -72,6 +73,7 @@ MapLocalizationData prepareLocalization(const TopoMap& map, const perception::Se
 // One step's query and what it matched so far.
 struct Localizer::Search {
   const Observation& obs;
+  std::shared_ptr<const perception::FrameFeatures> features;
   const perception::FrameFeatures& query;
   const perception::Segments& segments;
   std::vector<NodeMatch> matches;
@@ -103,11 +105,12 @@ Localizer::Localizer(const TopoMap& map, const perception::SegmentMatcher& match
 }
 
 LocalizeResult Localizer::localize(const Observation& query, const perception::Segments& segments) {
-  return localize(query, *matcher_->extract(query, segments), segments);
+  return localize(query, matcher_->extract(query, segments), segments);
 }
 
-LocalizeResult Localizer::localize(const perception::FrameFeatures& query, const perception::Segments& segments) {
-  return localize(Observation{}, query, segments);
+LocalizeResult Localizer::localize(std::shared_ptr<const perception::FrameFeatures> query,
+                                   const perception::Segments& segments) {
+  return localize(Observation{}, std::move(query), segments);
 }
 
 void Localizer::matchWindow(Search& s, int begin, int end) {
@@ -197,17 +200,34 @@ void Localizer::windowSearch(Search& s, LocalizeResult& result) {
   if (!lost()) filter_->relocalize(static_cast<int>(std::max_element(counts_.begin(), counts_.end()) - counts_.begin()));
 }
 
-LocalizeResult Localizer::localize(const Observation& obs, const perception::FrameFeatures& query,
+bool Localizer::trackSearch(const Search& s, LocalizeResult& result) {
+  if (!track_ || track_->age >= config_.track_steps) return false;
+  // match_area as in mapping: neighbouring views see an object at about the same size.
+  // A segment inherits every node of its match (the goal mask takes the cheapest).
+  std::vector<NodeMatch> inherited;
+  for (const auto& m : matcher_->match(s.query, s.segments, *track_->features, track_->segments, true))
+    for (const auto& t : track_->matches)
+      if (t.query_segment == m.target) inherited.push_back({m.source, t.node});
+  if (static_cast<int>(inherited.size()) <= config_.min_num_matches) return false;
+  result.status = LocalizeStatus::kTracked;
+  result.matches = std::move(inherited);
+  return true;
+}
+
+LocalizeResult Localizer::localize(const Observation& obs, std::shared_ptr<const perception::FrameFeatures> features,
                                    const perception::Segments& segments) {
+  require(features != nullptr, "localizer: no query features");
+  const perception::FrameFeatures& query = *features;
   LocalizeResult result;
   result.image = filter_->estimate();
   if (segments.empty()) {  // docs/reference.md §8.2 step 7: the reference leaves None and crashes later
     result.status = LocalizeStatus::kNoSegments;
+    if (track_) ++track_->age;
     return result;
   }
   std::fill(searched_.begin(), searched_.end(), 0);
   std::fill(counts_.begin(), counts_.end(), 0);
-  Search s{obs, query, segments, {}, {}, {}};
+  Search s{obs, std::move(features), query, segments, {}, {}, {}};
   const int ub_cap = goal_image_ + 1;
   if (started_) {
     windowSearch(s, result);
@@ -224,10 +244,15 @@ LocalizeResult Localizer::localize(const Observation& obs, const perception::Fra
     first_step_ = false;
   }
   if (static_cast<int>(s.matches.size()) <= config_.min_num_matches) {
-    result.status = LocalizeStatus::kLost;
     std::fill(counts_.begin(), counts_.end(), 0);
-    if (started_) filter_->step(counts_);  // the motion prior still applies
+    if (started_) filter_->step(counts_);  // the motion prior still applies; tracking adds no evidence
     result.image = filter_->estimate();
+    if (trackSearch(s, result)) {
+      track_ = Track{s.features, s.segments, result.matches, track_->age + 1};
+    } else {
+      result.status = LocalizeStatus::kLost;
+      if (track_) ++track_->age;
+    }
     return result;
   }
   started_ = true;
@@ -237,6 +262,7 @@ LocalizeResult Localizer::localize(const Observation& obs, const perception::Fra
   for (std::size_t k = 0; k < s.matches.size(); ++k) counts_[s.match_image[k]] += votes ? s.match_votes[k] : 1;
   result.image = filter_->step(counts_);
   result.matches = std::move(s.matches);
+  track_ = Track{s.features, s.segments, result.matches, 0};
   return result;
 }
 

@@ -5,8 +5,9 @@
 // reference's mode vote over `history_size` steps) turns the matches into the estimate.
 // With place recognition (place_index.hpp), an unknown start ranks the whole map and
 // verifies the best candidates by segment matching, and a lost window search runs the same
-// global search before the window widens (relocalisation). When still lost the previous
-// estimate is kept and reported.
+// global search before the window widens (relocalisation). When still lost, the view is
+// tracked: matched against the previous view, whose segments' map nodes it inherits
+// (track_steps); failing that the previous estimate is kept and reported lost.
 #include <memory>
 #include <optional>
 #include <vector>
@@ -29,6 +30,7 @@ struct NodeMatch {
 enum class LocalizeStatus {
   kLocalized,    // matched in the first window (or, first step, by the start search)
   kRelocalized,  // matched after a place-recognition search or widening the window
+  kTracked,      // no map match; segments inherit the nodes of the previous view's segments
   kLost,         // no match anywhere searched: previous estimate kept
   kNoSegments,   // the query had no segments: previous estimate kept
 };
@@ -36,7 +38,7 @@ enum class LocalizeStatus {
 struct LocalizeResult {
   LocalizeStatus status = LocalizeStatus::kLost;
   int image = 0;                   // estimated teach image
-  std::vector<NodeMatch> matches;  // this step's associations (empty when lost)
+  std::vector<NodeMatch> matches;  // this step's associations (empty when lost; inherited when tracked)
   int window_begin = 0, window_end = 0;  // last searched window [begin, end)
   bool place_search = false;       // place recognition ranked the map this step
   bool lost() const { return status == LocalizeStatus::kLost || status == LocalizeStatus::kNoSegments; }
@@ -68,21 +70,31 @@ class Localizer {
 
   LocalizeResult localize(const Observation& query, const perception::Segments& segments);
   // `query` are the matcher's features of `obs`; the dnn place descriptor also needs obs.rgb.
-  LocalizeResult localize(const Observation& obs, const perception::FrameFeatures& query,
+  // Kept for the next step's tracking.
+  LocalizeResult localize(const Observation& obs, std::shared_ptr<const perception::FrameFeatures> query,
                           const perception::Segments& segments);
   // Without the frame: place recognition only by back-ends that work on features (vlad).
-  LocalizeResult localize(const perception::FrameFeatures& query, const perception::Segments& segments);
+  LocalizeResult localize(std::shared_ptr<const perception::FrameFeatures> query, const perception::Segments& segments);
   int estimate() const { return filter_->estimate(); }
   // Probability of each image up to the goal image (bayes) or the normalised votes (vote).
   std::vector<double> belief() const { return filter_->belief(); }
 
  private:
   struct Search;
+  // The last view with map nodes: matched to the map, or tracked from such a view.
+  struct Track {
+    std::shared_ptr<const perception::FrameFeatures> features;
+    perception::Segments segments;
+    std::vector<NodeMatch> matches;  // its segments' map nodes
+    int age = 0;             // steps since the map matched
+  };
   // Matches the query with images [begin, end) not yet searched this step.
   void matchWindow(Search& s, int begin, int end);
   // Place recognition: verifies the best candidates not yet searched; true if one verified.
   bool placeSearch(Search& s, LocalizeResult& result);
   void windowSearch(Search& s, LocalizeResult& result);
+  // Inherits nodes from the track's view; true if a segment did.
+  bool trackSearch(const Search& s, LocalizeResult& result);
 
   const TopoMap* map_;
   const perception::SegmentMatcher* matcher_;
@@ -93,6 +105,7 @@ class Localizer {
   std::unique_ptr<IndexFilter> filter_;
   bool started_ = false;                 // a step has matched since the (unknown) start
   bool first_step_ = true;
+  std::optional<Track> track_;
   std::vector<int> counts_;              // per image: query segments matched this step, reused
   std::vector<char> searched_;           // per image, reused
 };

@@ -31,6 +31,10 @@ struct LocalizerConfig {
   // the window search is lost, the most similar map images are verified by segment matching.
   int place_candidates = 5;     // images verified per global search (0 = place recognition off)
   int place_min_matches = 2;    // a candidate is verified with at least this many segment matches
+  // Frame-to-frame tracking: when the map search is lost, the view's segments that match the
+  // previous view's inherit its segments' map nodes, for at most this many steps after the
+  // map last matched (0 = off, the reference; docs/results.md measures it).
+  int track_steps = 0;
   // Temporal filter over the teach index (index_filter.hpp).
   IndexFilterKind filter = IndexFilterKind::kBayes;
   int motion_backward_images = 1;  // bayes: the estimate may move back this many images per step
@@ -51,6 +55,7 @@ struct LocalizerConfig {
     v("history_size", history_size, "vote filter: steps of matched nodes voting for the image");
     v("place_candidates", place_candidates, "map images verified per place-recognition search (0 = off)");
     v("place_min_matches", place_min_matches, "segment matches that verify a place candidate");
+    v("track_steps", track_steps, "lost in the map: inherit nodes from the previous view for at most this many steps (0 = off)");
     v("filter", filter, "temporal filter over the teach index (vote: the reference's mode over history_size steps)");
     v("motion_backward_images", motion_backward_images, "bayes: largest move back per step, images");
     v("motion_forward_images", motion_forward_images, "bayes: largest move forward per step, images");

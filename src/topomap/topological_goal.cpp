@@ -28,17 +28,18 @@ TopologicalGoalSource::TopologicalGoalSource(const TopoMap& map, const perceptio
                                prepared)) {}
 
 GoalMask TopologicalGoalSource::step(const Observation& obs, const perception::Segments& segments) {
-  return step(obs, *matcher_->extract(obs, segments), segments);
+  return step(obs, matcher_->extract(obs, segments), segments);
 }
 
-GoalMask TopologicalGoalSource::step(const Observation& obs, const perception::FrameFeatures& query,
+GoalMask TopologicalGoalSource::step(const Observation& obs, std::shared_ptr<const perception::FrameFeatures> query,
                                      const perception::Segments& segments) {
-  last_ = localizer_.localize(obs, query, segments);
+  last_ = localizer_.localize(obs, std::move(query), segments);
   return topologicalGoalMask(segments, last_.matches, planner_, last_.lost());
 }
 
-GoalMask TopologicalGoalSource::step(const perception::FrameFeatures& query, const perception::Segments& segments) {
-  return step(Observation{}, query, segments);
+GoalMask TopologicalGoalSource::step(std::shared_ptr<const perception::FrameFeatures> query,
+                                     const perception::Segments& segments) {
+  return step(Observation{}, std::move(query), segments);
 }
 
 }  // namespace tango::topomap

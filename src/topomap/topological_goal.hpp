@@ -40,8 +40,9 @@ class TopologicalGoalSource {
   // One step: `segments` are the query view's segments (perception not included).
   GoalMask step(const Observation& obs, const perception::Segments& segments);
   // `query`: the matcher's features of `obs`, when the caller has them already.
-  GoalMask step(const Observation& obs, const perception::FrameFeatures& query, const perception::Segments& segments);
-  GoalMask step(const perception::FrameFeatures& query, const perception::Segments& segments);
+  GoalMask step(const Observation& obs, std::shared_ptr<const perception::FrameFeatures> query,
+                const perception::Segments& segments);
+  GoalMask step(std::shared_ptr<const perception::FrameFeatures> query, const perception::Segments& segments);
   const LocalizeResult& lastLocalization() const { return last_; }
   const GlobalPlanner& planner() const { return planner_; }
   const Localizer& localizer() const { return localizer_; }

@@ -90,8 +90,9 @@ TEST(BenchmarkPin, NoGtSuccessCountsPerControllerAndStartImage) {
     // TANGO reaches all three from either start; the localiser keeps it placed (house 2:
     // 2 of its 67 steps lost, the rest none), so recovery never acts for it.
     EXPECT_EQ(successes["no-gt/tango"], 3) << setup.name;
-    for (const auto& [run, r] : by_run)
+    for (const auto& [run, r] : by_run) {
       if (run.starts_with("no-gt/tango/")) EXPECT_LE(r.lost_fraction, 0.05) << setup.name << " " << run;
+    }
     if (setup.start == StartImage::kKnown) {
       // So does RoboHop from the known start image, never lost.
       EXPECT_EQ(successes["no-gt/robohop"], 3);

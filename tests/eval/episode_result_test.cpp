@@ -19,6 +19,7 @@ EpisodeResult sample() {
   r.outcome = Outcome::kSuccess;
   r.steps = 87;
   r.lost_fraction = 0.25;
+  r.tracked_fraction = 0.125;
   return r;
 }
 
@@ -29,6 +30,7 @@ TEST(EpisodeResult, JsonRoundTripKeepsTheStartImage) {
   EXPECT_EQ(back.perception, perception::Backend::kClassical);
   EXPECT_EQ(back.steps, 87);
   EXPECT_DOUBLE_EQ(back.lost_fraction, 0.25);
+  EXPECT_DOUBLE_EQ(back.tracked_fraction, 0.125);
 }
 
 TEST(EpisodeResult, LinesWrittenBeforeTheStartImageFieldReadAsKnown) {

@@ -86,6 +86,77 @@ TEST_F(LocalizerTest, LostKeepsThePreviousEstimateAndNeverThrows) {
   EXPECT_EQ(r.image, before);
 }
 
+// The gt matcher, but blind between the map's images and the views taken while `blind`:
+// views the map does not match and their neighbouring views do (a robot off the teach
+// path sees its own views from nearly the same place).
+class BlindToMapMatcher final : public perception::SegmentMatcher {
+ public:
+  explicit BlindToMapMatcher(const perception::SegmentMatcher& inner) : inner_(&inner) {}
+  bool extracting_map = true;  // features extracted now are the map's
+  bool blind = false;          // views extracted now do not match the map
+  std::shared_ptr<const perception::FrameFeatures> extract(const Observation& obs,
+                                                           const perception::Segments& segments) const override {
+    auto f = std::make_shared<Features>();
+    f->inner = inner_->extract(obs, segments);
+    f->map = extracting_map;
+    f->blind = blind;
+    return f;
+  }
+  std::vector<perception::SegmentMatch> match(const perception::FrameFeatures& source,
+                                              const perception::Segments& source_segments,
+                                              const perception::FrameFeatures& target,
+                                              const perception::Segments& target_segments,
+                                              bool match_area) const override {
+    const auto& s = static_cast<const Features&>(source);
+    const auto& t = static_cast<const Features&>(target);
+    if (s.blind && t.map) return {};
+    return inner_->match(*s.inner, source_segments, *t.inner, target_segments, match_area);
+  }
+
+ private:
+  struct Features final : perception::FrameFeatures {
+    std::shared_ptr<const perception::FrameFeatures> inner;
+    bool map = false, blind = false;
+  };
+  const perception::SegmentMatcher* inner_;
+};
+
+TEST_F(LocalizerTest, TracksThroughViewsTheMapDoesNotMatchAndOnlyForTrackSteps) {
+  for (const int track_steps : {0, 3}) {
+    BlindToMapMatcher matcher(*f_.matcher);
+    LocalizerConfig config = gtConfig();
+    config.track_steps = track_steps;
+    Localizer loc(f_.map, matcher, extractMapFeatures(f_.map, matcher), f_.map.imageCount() - 1, config, 10);
+    matcher.extracting_map = false;
+    const auto localize = [&](int px) {
+      const Observation obs = renderSyntheticView(f_.run, px);
+      perception::Segments segments = f_.segmenter->segment(obs);
+      return std::pair(loc.localize(obs, segments), std::move(segments));
+    };
+    const int step_px = f_.run.config.step_px;
+    ASSERT_EQ(localize(12 * step_px).first.status, LocalizeStatus::kLocalized);
+    matcher.blind = true;
+    for (int k = 1; k <= 4; ++k) {
+      const auto [r, segments] = localize(12 * step_px + k * step_px / 4);
+      if (k > track_steps) {
+        EXPECT_EQ(r.status, LocalizeStatus::kLost) << track_steps << " " << k;
+        EXPECT_TRUE(r.matches.empty());
+        continue;
+      }
+      ASSERT_EQ(r.status, LocalizeStatus::kTracked) << k;
+      ASSERT_FALSE(r.matches.empty());
+      EXPECT_FALSE(r.lost());
+      for (const auto& m : r.matches)  // inherited through the views: the same objects
+        EXPECT_EQ(f_.map.graph.node(m.node).instance_id, segments.items.at(m.query_segment).instance_id);
+    }
+    // A view of other objects does not track, however recent the track.
+    matcher.blind = false;
+    ASSERT_FALSE(localize(13 * step_px).first.lost());
+    matcher.blind = true;
+    EXPECT_EQ(localize(30 * step_px).first.status, LocalizeStatus::kLost);
+  }
+}
+
 TEST_F(LocalizerTest, WindowNeverPassesTheGoalImage) {
   Localizer loc(f_.map, *f_.matcher, extractMapFeatures(f_.map, *f_.matcher), 15, gtConfig(), 14);
   const Observation obs = viewNear(30);
@@ -191,6 +262,9 @@ TEST_F(LocalizerTest, RejectsBadConstruction) {
   EXPECT_THROW(bad.validate(), Error);
   bad = {};
   bad.place_min_matches = 0;
+  EXPECT_THROW(bad.validate(), Error);
+  bad = {};
+  bad.track_steps = -1;
   EXPECT_THROW(bad.validate(), Error);
   bad = {};
   EXPECT_THROW(applyOverrides(bad, {"filter=mode"}), Error);
