@@ -1,6 +1,6 @@
 #pragma once
 // Recovery from a lost stretch. A robot that cannot place its view in the map (no segment
-// matched anywhere searched) would drive on towards the farthest point in view, as the
+// matched anywhere searched; the Navigator counts tracked views too) would drive on towards the farthest point in view, as the
 // reference implementation does, and often away from the teach path: at a 0.4 m camera
 // height a wall or a corner near the goal matches nothing. Instead, after `after_steps`
 // lost steps in a row it turns in place, to the side it last turned while localised, until

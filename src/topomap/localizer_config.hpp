@@ -33,8 +33,8 @@ struct LocalizerConfig {
   int place_min_matches = 2;    // a candidate is verified with at least this many segment matches
   // Frame-to-frame tracking: when the map search is lost, the view's segments that match the
   // previous view's inherit its segments' map nodes, for at most this many steps after the
-  // map last matched (0 = off, the reference; docs/results.md measures it).
-  int track_steps = 0;
+  // map last matched (0 = off, the reference; docs/results.md, "Frame-to-frame tracking").
+  int track_steps = 30;
   // Temporal filter over the teach index (index_filter.hpp).
   IndexFilterKind filter = IndexFilterKind::kBayes;
   int motion_backward_images = 1;  // bayes: the estimate may move back this many images per step

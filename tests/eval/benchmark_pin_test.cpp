@@ -66,38 +66,43 @@ TEST(BenchmarkPin, SuccessCountsPerControllerAndGoalSource) {
 
 // The same houses with no ground truth: classical perception (graph segments, SIFT
 // matching, depth-plane traversability), known and unknown start image, with the
-// Navigator's lost recovery (turning in place after 5 lost steps, the default) and, from
-// the unknown start, without it (after_steps = 0, the reference's behaviour).
+// localiser's frame-to-frame tracking (30 steps) and the Navigator's lost recovery
+// (turning in place after 5 unmatched steps), both defaults, and, from the unknown start,
+// without either (track_steps = after_steps = 0, the reference's behaviour).
 TEST(BenchmarkPin, NoGtSuccessCountsPerControllerAndStartImage) {
   const auto dir = test::tempDir("pin_nogt");
   const auto dataset = test::makeSmallDataset("pin_dataset", 3, 1);
   struct Setup {
     StartImage start;
-    int recovery_after;
+    bool reference;  // no tracking, no recovery
     const char* name;
   };
-  for (const Setup& setup : {Setup{StartImage::kKnown, 5, "known"}, Setup{StartImage::kUnknown, 5, "unknown"},
-                             Setup{StartImage::kUnknown, 0, "unknown_no_recovery"}}) {
+  for (const Setup& setup : {Setup{StartImage::kKnown, false, "known"}, Setup{StartImage::kUnknown, false, "unknown"},
+                             Setup{StartImage::kUnknown, true, "unknown_reference"}}) {
     EvalConfig c = test::shortRunConfig({"no-gt"}, 500);
     c.threads = 2;
     c.start_image = setup.start;
-    c.lost_recovery.after_steps = setup.recovery_after;
+    if (setup.reference) {
+      c.lost_recovery.after_steps = 0;
+      c.topological.localizer.track_steps = 0;
+    }
     const auto out = dir / setup.name;
     evaluateDataset(dataset, out, c, false);
     auto [successes, runs, by_run] = countResults(out / "results.jsonl");
     for (const auto& [group, n] : runs) EXPECT_EQ(n, 3) << group;
     const EpisodeResult& robohop_house2 = by_run.at("no-gt/robohop/house0002_ep00_chair_90");
-    // TANGO reaches all three from either start; the localiser keeps it placed (house 2:
-    // 2 of its 67 steps lost, the rest none), so recovery never acts for it.
-    EXPECT_EQ(successes["no-gt/tango"], 3) << setup.name;
+    const EpisodeResult& tango_house2 = by_run.at("no-gt/tango/house0002_ep00_chair_90");
+    // Houses 0 and 1: both controllers reach the goal in every setup, never lost.
     for (const auto& [run, r] : by_run) {
-      if (run.starts_with("no-gt/tango/")) EXPECT_LE(r.lost_fraction, 0.05) << setup.name << " " << run;
+      if (run.find("/house0002_") == std::string::npos) {
+        EXPECT_TRUE(r.success()) << setup.name << " " << run;
+        EXPECT_EQ(r.lost_fraction, 0.0) << setup.name << " " << run;
+      }
     }
-    if (setup.start == StartImage::kKnown) {
-      // So does RoboHop from the known start image, never lost.
-      EXPECT_EQ(successes["no-gt/robohop"], 3);
-      EXPECT_EQ(robohop_house2.lost_fraction, 0.0);
-    } else if (setup.recovery_after == 0) {
+    if (setup.reference) {
+      // The reference: TANGO reaches house 2's chair, lost in 2 of its 67 steps.
+      EXPECT_EQ(successes["no-gt/tango"], 3);
+      EXPECT_LE(tango_house2.lost_fraction, 0.05);
       // From the unknown start the belief begins from the place search, not peaked at the
       // start image: RoboHop's estimates in house 2 part from the known-start run at step 8,
       // a relocalisation at step 52 jumps from image 40 to 44, and without recovery it
@@ -105,12 +110,22 @@ TEST(BenchmarkPin, NoGtSuccessCountsPerControllerAndStartImage) {
       EXPECT_EQ(successes["no-gt/robohop"], 2);
       EXPECT_EQ(robohop_house2.outcome, Outcome::kExceededSteps);
       EXPECT_GT(robohop_house2.lost_fraction, 0.3);
-    } else {
-      // With recovery it turns in place after 5 lost steps, finds a view that matches and
-      // reaches the chair, lost in 14 % of its steps.
-      EXPECT_EQ(successes["no-gt/robohop"], 3);
-      EXPECT_LT(robohop_house2.lost_fraction, 0.2);
+      continue;
     }
+    // With tracking, TANGO's house-2 run is not the reference's from step 31, where the map
+    // matches nothing: tracked costs steer it where the reference heads for the farthest
+    // point. It circles in the room beside the chair for its 500 steps (tracked in 209,
+    // lost in 9) and ends 2.2 m from it, from either start. Single runs are chaotic here:
+    // track_steps 0, 1 and 4 reach the chair, 2, 8 and 30 do not; on the 324 runs of the
+    // 108-episode benchmark tracking gains 7 (docs/results.md, "Frame-to-frame tracking").
+    EXPECT_EQ(successes["no-gt/tango"], 2) << setup.name;
+    EXPECT_EQ(tango_house2.outcome, Outcome::kExceededSteps) << setup.name;
+    EXPECT_GT(tango_house2.tracked_fraction, 0.3) << setup.name;
+    EXPECT_LT(tango_house2.lost_fraction, 0.05) << setup.name;
+    // RoboHop reaches all three, never lost: from the known start its house-2 views always
+    // match; from the unknown start tracking carries it through 77 of its 236 steps.
+    EXPECT_EQ(successes["no-gt/robohop"], 3) << setup.name;
+    EXPECT_EQ(robohop_house2.lost_fraction, 0.0) << setup.name;
   }
 }
 
