@@ -1,13 +1,13 @@
 #pragma once
 // Recovery from a lost stretch. A robot that cannot place its view in the map (no segment
-// matched anywhere searched; the Navigator counts tracked views too) would drive on towards the farthest point in view, as the
-// reference implementation does, and often away from the teach path: at a 0.4 m camera
-// height a wall or a corner near the goal matches nothing. Instead, after `after_steps`
-// lost steps in a row it turns in place, to the side it last turned while localised, until
-// a view matches again or it has turned `max_turn_rad`; then the controller drives for
-// another `after_steps` steps before it turns again. after_steps = 0 is the reference's
-// behaviour. On 36 full-length no-gt episodes, 5 and 10 steps both took TANGO from 17 to 22
-// successes (docs/results.md).
+// matched anywhere searched; the Navigator counts tracked views too) would drive on
+// towards the farthest point in view, as the reference implementation does, and often
+// away from the teach path: at a 0.4 m camera height a wall or a corner near the goal
+// matches nothing. Instead, after `after_steps` lost steps in a row it turns in place, to
+// the side it last turned while localised, until a view matches again or it has turned
+// `max_turn_rad`; then the controller drives for another `after_steps` steps before it
+// turns again. after_steps = 0 is the reference's behaviour. On 36 full-length no-gt
+// episodes, 5 and 10 steps both took TANGO from 17 to 22 successes (docs/results.md).
 #include <optional>
 
 #include "core/config_key.hpp"

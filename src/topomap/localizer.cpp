@@ -73,8 +73,7 @@ MapLocalizationData prepareLocalization(const TopoMap& map, const perception::Se
 // One step's query and what it matched so far.
 struct Localizer::Search {
   const Observation& obs;
-  std::shared_ptr<const perception::FrameFeatures> features;
-  const perception::FrameFeatures& query;
+  std::shared_ptr<const perception::FrameFeatures> query;  // kept by the track
   const perception::Segments& segments;
   std::vector<NodeMatch> matches;
   std::vector<int> match_image;  // image of each match
@@ -119,7 +118,7 @@ void Localizer::matchWindow(Search& s, int begin, int end) {
     searched_[i] = 1;
     const int first = map_->graph.firstNode(i);
     // match_area = False for localisation (docs/reference.md §6.2, goal_gen.match_area).
-    for (const auto& m : matcher_->match(s.query, s.segments, *features_[i], map_->segments[i], false)) {
+    for (const auto& m : matcher_->match(*s.query, s.segments, *features_[i], map_->segments[i], false)) {
       if (m.target < 0 || m.target >= map_->graph.nodeCountOf(i)) continue;
       s.matches.push_back({m.source, first + m.target});
       s.match_image.push_back(i);
@@ -132,7 +131,7 @@ void Localizer::matchWindow(Search& s, int begin, int end) {
 bool Localizer::placeSearch(Search& s, LocalizeResult& result) {
   if (!places_ || config_.place_candidates == 0) return false;
   result.place_search = true;
-  const std::vector<float> descriptor = places_->describe(s.obs, s.query);
+  const std::vector<float> descriptor = places_->describe(s.obs, *s.query);
   if (std::all_of(descriptor.begin(), descriptor.end(), [](float x) { return x == 0.f; })) return false;
   const auto candidates = places_->rank(descriptor, config_.place_candidates, goal_image_ + 1);
   for (const auto& c : candidates) matchWindow(s, c.image, c.image + 1);
@@ -205,7 +204,7 @@ bool Localizer::trackSearch(const Search& s, LocalizeResult& result) {
   // match_area as in mapping: neighbouring views see an object at about the same size.
   // A segment inherits every node of its match (the goal mask takes the cheapest).
   std::vector<NodeMatch> inherited;
-  for (const auto& m : matcher_->match(s.query, s.segments, *track_->features, track_->segments, true))
+  for (const auto& m : matcher_->match(*s.query, s.segments, *track_->features, track_->segments, true))
     for (const auto& t : track_->matches)
       if (t.query_segment == m.target) inherited.push_back({m.source, t.node});
   if (static_cast<int>(inherited.size()) <= config_.min_num_matches) return false;
@@ -217,7 +216,6 @@ bool Localizer::trackSearch(const Search& s, LocalizeResult& result) {
 LocalizeResult Localizer::localize(const Observation& obs, std::shared_ptr<const perception::FrameFeatures> features,
                                    const perception::Segments& segments) {
   require(features != nullptr, "localizer: no query features");
-  const perception::FrameFeatures& query = *features;
   LocalizeResult result;
   result.image = filter_->estimate();
   if (segments.empty()) {  // docs/reference.md §8.2 step 7: the reference leaves None and crashes later
@@ -227,7 +225,7 @@ LocalizeResult Localizer::localize(const Observation& obs, std::shared_ptr<const
   }
   std::fill(searched_.begin(), searched_.end(), 0);
   std::fill(counts_.begin(), counts_.end(), 0);
-  Search s{obs, std::move(features), query, segments, {}, {}, {}};
+  Search s{obs, std::move(features), segments, {}, {}, {}};
   const int ub_cap = goal_image_ + 1;
   if (started_) {
     windowSearch(s, result);
@@ -248,7 +246,7 @@ LocalizeResult Localizer::localize(const Observation& obs, std::shared_ptr<const
     if (started_) filter_->step(counts_);  // the motion prior still applies; tracking adds no evidence
     result.image = filter_->estimate();
     if (trackSearch(s, result)) {
-      track_ = Track{s.features, s.segments, result.matches, track_->age + 1};
+      track_ = Track{s.query, s.segments, result.matches, track_->age + 1};
     } else {
       result.status = LocalizeStatus::kLost;
       if (track_) ++track_->age;
@@ -262,7 +260,7 @@ LocalizeResult Localizer::localize(const Observation& obs, std::shared_ptr<const
   for (std::size_t k = 0; k < s.matches.size(); ++k) counts_[s.match_image[k]] += votes ? s.match_votes[k] : 1;
   result.image = filter_->step(counts_);
   result.matches = std::move(s.matches);
-  track_ = Track{s.features, s.segments, result.matches, 0};
+  if (config_.track_steps > 0) track_ = Track{s.query, s.segments, result.matches, 0};  // off: no per-step copy
   return result;
 }
 

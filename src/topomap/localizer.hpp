@@ -86,7 +86,7 @@ class Localizer {
     std::shared_ptr<const perception::FrameFeatures> features;
     perception::Segments segments;
     std::vector<NodeMatch> matches;  // its segments' map nodes
-    int age = 0;             // steps since the map matched
+    int age = 0;                     // steps since the map matched
   };
   // Matches the query with images [begin, end) not yet searched this step.
   void matchWindow(Search& s, int begin, int end);
