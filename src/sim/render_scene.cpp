@@ -213,6 +213,7 @@ RenderScene::RenderScene(const Scene& s, float ambient, float diffuse) {
       cluster.tri_end = static_cast<std::uint32_t>(tris.size());
       cluster.vert_end = static_cast<std::uint32_t>(verts.size());
       setNormalCone(cluster, tris);
+      max_cluster_verts = std::max(max_cluster_verts, cluster.vert_end - cluster.vert_begin);
       inst.box.extend(cluster.box);
       clusters.push_back(cluster);
     }

@@ -95,6 +95,7 @@ struct RenderScene {
   std::vector<BvhNode> bvh;               // node 0 is the root; empty for an empty scene
   std::vector<std::uint32_t> tri_of_rank;  // rank → index into tris
   std::vector<ShadeClass> shade_classes;  // by Tri::shade_class
+  std::uint32_t max_cluster_verts = 0;     // the most vertices of one cluster
 
   // Shading: ambient + diffuse * (0.6 + 0.4 n·light) of a fixed sky light.
   RenderScene(const Scene& scene, float ambient, float diffuse);

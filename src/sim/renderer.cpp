@@ -46,8 +46,11 @@ struct Scratch {
   std::vector<float> key;
   std::vector<std::int32_t> tri;        // rank (+ rank offset) of the triangle seen, -1 none
   std::vector<std::int32_t> cls;        // its shade class (Tri::shade_class; -1: shade it on its own)
-  std::vector<Vec3f> cam;               // view-space vertices (only ranges of visible clusters)
-  std::vector<Vec2f> proj;              // their pixel coordinates (clusters wholly in front)
+  // View-space vertices and their pixel coordinates: instance culling, of the whole scene
+  // (each instance's range when it is drawn); cluster culling, of the cluster being drawn
+  // only (so they stay in cache), indexed from its first vertex.
+  std::vector<Vec3f> cam;
+  std::vector<Vec2f> proj;  // clusters wholly in front
   std::vector<std::uint32_t> deferred;  // instances drawn after the occluders (instance culling)
   std::vector<std::uint32_t> stack;     // hierarchy nodes still to visit (cluster culling)
   raster::TileKeys tiles;
@@ -96,13 +99,15 @@ struct Renderer::Impl {
   // Cluster culling: the hierarchy nearest first, rebuilding the tile buffer as it fills.
   template <class View>
   void rasterizeClusters(const View& view, Scratch& scratch) const;
-  // Rasterizes triangles [begin, end) of rs.tris whose view-space vertices are in scratch.cam
-  // (kProjected: in front of the near plane, pixel coordinates in scratch.proj; triangles
+  // Rasterizes triangles [begin, end) of rs.tris whose view-space vertices are in scratch.cam,
+  // vertex v at v - vert_base (kProjected: in front of the near plane, pixel coordinates in
+  // scratch.proj likewise; triangles
   // whose pixel box holds no pixel centre are skipped before any set-up, and those that
   // `tiles` (if not null) proves hidden before they are filled). Returns what it tested.
   template <bool kRanked, bool kProjected = false, class View, class RankOf>
-  raster::FillCount drawTriangles(const View& view, Scratch& scratch, std::uint32_t begin, std::uint32_t end,
-                     const RankOf& rank_of, const raster::TileKeys* tiles = nullptr) const;
+  raster::FillCount drawTriangles(const View& view, Scratch& scratch, std::uint32_t vert_base, std::uint32_t begin,
+                                  std::uint32_t end, const RankOf& rank_of,
+                                  const raster::TileKeys* tiles = nullptr) const;
   // Pinhole views draw the instances around the viewer first: on equal depth their
   // triangles win, as if they were drawn first (ranks of the others are offset).
   template <class View>
@@ -112,9 +117,10 @@ struct Renderer::Impl {
 };
 
 template <bool kRanked, bool kProjected, class View, class RankOf>
-TANGO_SIMD_CLONES raster::FillCount Renderer::Impl::drawTriangles(const View& view, Scratch& scratch, std::uint32_t begin,
-                                                     std::uint32_t end, const RankOf& rank_of,
-                                                     const raster::TileKeys* tiles) const {
+TANGO_SIMD_CLONES raster::FillCount Renderer::Impl::drawTriangles(const View& view, Scratch& scratch,
+                                                                  std::uint32_t vert_base, std::uint32_t begin,
+                                                                  std::uint32_t end, const RankOf& rank_of,
+                                                                  const raster::TileKeys* tiles) const {
   const bool cull = config.cull_back_faces;
   const float w = static_cast<float>(view.width), h = static_cast<float>(view.height);
   raster::FillCount tested;
@@ -127,7 +133,8 @@ TANGO_SIMD_CLONES raster::FillCount Renderer::Impl::drawTriangles(const View& vi
     int m = 3;
     int c_lo = 0, c_hi = 0, r_lo = 0, r_hi = 0;  // kProjected: the rows it fills, its columns and one more each side
     if constexpr (kProjected) {
-      poly[0] = scratch.proj[t.v[0]], poly[1] = scratch.proj[t.v[1]], poly[2] = scratch.proj[t.v[2]];
+      const Vec2f* proj = scratch.proj.data();
+      poly[0] = proj[t.v[0] - vert_base], poly[1] = proj[t.v[1] - vert_base], poly[2] = proj[t.v[2] - vert_base];
       // fillConvex fills the rows ceil(y_lo)..floor(y_hi) exactly; its column bounds come
       // from edge intersections, rounded: kPixelSlack keeps this skip conservative.
       const float y_lo = std::min({poly[0].y(), poly[1].y(), poly[2].y()}),
@@ -146,7 +153,8 @@ TANGO_SIMD_CLONES raster::FillCount Renderer::Impl::drawTriangles(const View& vi
     if constexpr (kProjected)
       if (tiles && tiles->hidesPlane(c_lo, r_lo, c_hi, r_hi, plane)) continue;
     if constexpr (!kProjected) {
-      const Vec3f tri_view[3] = {scratch.cam[t.v[0]], scratch.cam[t.v[1]], scratch.cam[t.v[2]]};
+      const Vec3f* cam = scratch.cam.data();
+      const Vec3f tri_view[3] = {cam[t.v[0] - vert_base], cam[t.v[1] - vert_base], cam[t.v[2] - vert_base]};
       m = view.clipAndProject(tri_view, poly);
       if (m < 3) continue;
     }
@@ -163,8 +171,9 @@ void Renderer::Impl::rasterize(const View& view, Scratch& scratch) const {
   scratch.key.assign(n + raster::kFillPadding, View::kEmptyKey);
   scratch.tri.assign(n + raster::kFillPadding, -1);
   scratch.cls.assign(n + raster::kFillPadding, -1);
-  if (scratch.cam.size() < rs.verts.size()) scratch.cam.resize(rs.verts.size());
-  if (config.cluster_culling && scratch.proj.size() < rs.verts.size()) scratch.proj.resize(rs.verts.size());
+  const std::size_t verts = config.cluster_culling ? rs.max_cluster_verts : rs.verts.size();
+  if (scratch.cam.size() < verts) scratch.cam.resize(verts);
+  if (scratch.proj.size() < verts) scratch.proj.resize(verts);
   if (config.cluster_culling)
     rasterizeClusters(view, scratch);
   else
@@ -181,7 +190,7 @@ void Renderer::Impl::rasterizeInstances(const View& view, Scratch& scratch) cons
       std::uint32_t triangle(std::uint32_t rank) const { return rs.tri_of_rank[rank]; }
       std::int32_t rank(std::uint32_t rank, const Tri&) const { return static_cast<std::int32_t>(rank); }
     };
-    drawTriangles<false>(view, scratch, inst.rank_begin, inst.rank_begin + (inst.tri_end - inst.tri_begin),
+    drawTriangles<false>(view, scratch, 0, inst.rank_begin, inst.rank_begin + (inst.tri_end - inst.tri_begin),
                          ByRank{rs});
   };
   scratch.deferred.clear();
@@ -251,13 +260,16 @@ void Renderer::Impl::rasterizeClusters(const View& view, Scratch& scratch) const
     const auto* tri_bytes = reinterpret_cast<const char*>(rs.tris.data() + cluster.tri_begin);
     const std::size_t tri_size = sizeof(Tri) * (cluster.tri_end - cluster.tri_begin);
     for (std::size_t b = 0; b < tri_size; b += 64) __builtin_prefetch(tri_bytes + b);
-    for (std::uint32_t v = cluster.vert_begin; v < cluster.vert_end; ++v) scratch.cam[v] = view.toView(rs.verts[v]);
+    const std::uint32_t vn = cluster.vert_end - cluster.vert_begin;
+    const Vec3f* world = rs.verts.data() + cluster.vert_begin;
+    for (std::uint32_t v = 0; v < vn; ++v) scratch.cam[v] = view.toView(world[v]);
     if (view.boxInFront(cluster.box)) {
-      for (std::uint32_t v = cluster.vert_begin; v < cluster.vert_end; ++v) scratch.proj[v] = view.project(scratch.cam[v]);
-      since_build.add(drawTriangles<true, true>(view, scratch, cluster.tri_begin, cluster.tri_end, ranks,
+      for (std::uint32_t v = 0; v < vn; ++v) scratch.proj[v] = view.project(scratch.cam[v]);
+      since_build.add(drawTriangles<true, true>(view, scratch, cluster.vert_begin, cluster.tri_begin, cluster.tri_end,
+                                                ranks,
                                                 View::kOcclusionCulling && tiles_built ? &scratch.tiles : nullptr));
     } else {
-      since_build.add(drawTriangles<true>(view, scratch, cluster.tri_begin, cluster.tri_end, ranks));
+      since_build.add(drawTriangles<true>(view, scratch, cluster.vert_begin, cluster.tri_begin, cluster.tri_end, ranks));
     }
     drawn += cluster.tri_end - cluster.tri_begin;
     if (View::kOcclusionCulling &&
