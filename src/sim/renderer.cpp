@@ -101,9 +101,9 @@ struct Renderer::Impl {
   void rasterizeClusters(const View& view, Scratch& scratch) const;
   // Rasterizes triangles [begin, end) of rs.tris whose view-space vertices are in scratch.cam,
   // vertex v at v - vert_base (kProjected: in front of the near plane, pixel coordinates in
-  // scratch.proj likewise; triangles
-  // whose pixel box holds no pixel centre are skipped before any set-up, and those that
-  // `tiles` (if not null) proves hidden before they are filled). Returns what it tested.
+  // scratch.proj likewise; triangles whose pixel box holds no pixel centre are skipped before
+  // any set-up, and those that `tiles` (if not null) proves hidden before they are filled).
+  // Returns what it tested.
   template <bool kRanked, bool kProjected = false, class View, class RankOf>
   raster::FillCount drawTriangles(const View& view, Scratch& scratch, std::uint32_t vert_base, std::uint32_t begin,
                                   std::uint32_t end, const RankOf& rank_of,
@@ -173,7 +173,7 @@ void Renderer::Impl::rasterize(const View& view, Scratch& scratch) const {
   scratch.cls.assign(n + raster::kFillPadding, -1);
   const std::size_t verts = config.cluster_culling ? rs.max_cluster_verts : rs.verts.size();
   if (scratch.cam.size() < verts) scratch.cam.resize(verts);
-  if (scratch.proj.size() < verts) scratch.proj.resize(verts);
+  if (config.cluster_culling && scratch.proj.size() < verts) scratch.proj.resize(verts);  // instance culling: unused
   if (config.cluster_culling)
     rasterizeClusters(view, scratch);
   else
@@ -269,7 +269,8 @@ void Renderer::Impl::rasterizeClusters(const View& view, Scratch& scratch) const
                                                 ranks,
                                                 View::kOcclusionCulling && tiles_built ? &scratch.tiles : nullptr));
     } else {
-      since_build.add(drawTriangles<true>(view, scratch, cluster.vert_begin, cluster.tri_begin, cluster.tri_end, ranks));
+      since_build.add(
+          drawTriangles<true>(view, scratch, cluster.vert_begin, cluster.tri_begin, cluster.tri_end, ranks));
     }
     drawn += cluster.tri_end - cluster.tri_begin;
     if (View::kOcclusionCulling &&
