@@ -17,6 +17,7 @@
 #include "topomap/gt_topological.hpp"
 #include "topomap/localizer.hpp"
 #include "topomap/map_builder.hpp"
+#include "topomap/sequence_bridges.hpp"
 #include "topomap/map_io.hpp"
 #include "topomap/teach_run.hpp"
 #include "topomap/topological_goal.hpp"
@@ -62,8 +63,13 @@ void bindTopomap(py::module_& parent) {
       .def_readonly("centroid", &MapNode::centroid)
       .def_property_readonly("bbox", [](const MapNode& n) { return py::make_tuple(n.bbox.x, n.bbox.y, n.bbox.width, n.bbox.height); })
       .def_readonly("instance_id", &MapNode::instance_id);
-  py::enum_<EdgeKind>(m, "EdgeKind").value("INTRA", EdgeKind::kIntra).value("INTER", EdgeKind::kInter);
-  py::class_<MapEdge>(m, "MapEdge", "Undirected edge: intra-image (weight 1) or inter-image (weight 0).")
+  py::enum_<EdgeKind>(m, "EdgeKind")
+      .value("INTRA", EdgeKind::kIntra)
+      .value("INTER", EdgeKind::kInter)
+      .value("SEQUENCE", EdgeKind::kSequence);
+  py::class_<MapEdge>(m, "MapEdge",
+                      "Undirected edge: intra-image (weight 1), inter-image (weight 0) or a sequence edge "
+                      "across a gap of the teach run (weight 1).")
       .def_readonly("a", &MapEdge::a)
       .def_readonly("b", &MapEdge::b)
       .def_readonly("kind", &MapEdge::kind);
@@ -124,7 +130,7 @@ void bindTopomap(py::module_& parent) {
       "build_map_from_segments",
       [](const std::vector<py::array>& images, const std::vector<perception::Segments>& segments,
          const std::map<std::pair<int, int>, std::vector<std::pair<int, int>>>& correspondences,
-         const MapMetadata& meta) {
+         const MapMetadata& meta, bool bridge_gaps) {
         require(!segments.empty(), "build_map_from_segments: no segments: expected one Segments per teach image");
         require(images.empty() || images.size() == segments.size(),
                 "build_map_from_segments: {} images for {} segment sets: expected as many or none", images.size(),
@@ -153,13 +159,17 @@ void bindTopomap(py::module_& parent) {
             edges.push_back({first[i] + src, first[j] + dst, EdgeKind::kInter});
           }
         }
+        if (bridge_gaps)
+          for (const MapEdge& e : sequenceBridges(segments, edges)) edges.push_back(e);
         map.graph = ObjectGraph(n, nodesFromSegments(segments), std::move(edges));
         map.validate();
         return map;
       },
       py::arg("images"), py::arg("segments"), py::arg("correspondences"), py::arg("meta") = MapMetadata{},
-      "Map from your own segments: one Segments per teach image, Delaunay intra-image edges, and inter-image "
-      "edges from correspondences {(image_i, image_j): [(segment_in_i, segment_in_j), ...]}.");
+      py::arg("bridge_gaps") = true,
+      "Map from your own segments: one Segments per teach image, Delaunay intra-image edges, inter-image "
+      "edges from correspondences {(image_i, image_j): [(segment_in_i, segment_in_j), ...]} and, with "
+      "bridge_gaps, sequence edges joining consecutive images that nothing else joins (by mask overlap).");
 
   py::class_<TeachRun>(m, "TeachRun", "A teach run read from an episode folder.")
       .def_readonly("frames", &TeachRun::frames)

@@ -83,6 +83,13 @@ def test_map_from_own_segments_and_correspondences():
     assert kinds[(0, 3)] == topomap.EdgeKind.INTER and kinds[(0, 1)] == topomap.EdgeKind.INTRA
     planner = topomap.GlobalPlanner(tmap.graph, [4])
     assert planner.distance(1) == 0 and planner.distance(3) == 1
+    # No correspondence joins the images: sequence edges do, unless turned off.
+    bridged = topomap.build_map_from_segments(images, segs, {}, meta)
+    sequence = [(e.a, e.b) for e in bridged.graph.edges if e.kind == topomap.EdgeKind.SEQUENCE]
+    assert sequence and all(a < 3 <= b for a, b in sequence)
+    assert topomap.GlobalPlanner(bridged.graph, [4]).distance(0) < 1000
+    apart = topomap.build_map_from_segments(images, segs, {}, meta, bridge_gaps=False)
+    assert all(e.kind == topomap.EdgeKind.INTRA for e in apart.graph.edges)
     with pytest.raises(tango.Error, match="segment out of range"):
         topomap.build_map_from_segments(images, segs, {(0, 1): [(0, 7)]}, meta)
     with pytest.raises(tango.Error, match="images"):

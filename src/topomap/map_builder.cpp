@@ -6,6 +6,7 @@
 #include "core/parallel.hpp"
 #include "topomap/place_index.hpp"
 #include "topomap/delaunay.hpp"
+#include "topomap/sequence_bridges.hpp"
 
 namespace tango::topomap {
 
@@ -79,6 +80,8 @@ TopoMap buildMap(const std::vector<Observation>& teach, const perception::Segmen
   });
   std::vector<MapEdge> edges;
   for (auto& e : edges_of) edges.insert(edges.end(), e.begin(), e.end());
+  if (config.bridge_gaps)
+    for (const MapEdge& e : sequenceBridges(map.segments, edges)) edges.push_back(e);
   map.graph = ObjectGraph(static_cast<int>(n), std::move(nodes), std::move(edges));
   std::vector<cv::Mat> rgb;
   for (const auto& obs : teach) rgb.push_back(obs.rgb);

@@ -1,7 +1,8 @@
 #pragma once
 // Builds the object-level topological map from a teach run (docs/reference.md §7): segment every
 // image, Delaunay intra-image edges, correspondences with the next `window` images as
-// inter-image edges. Works with any Segmenter / SegmentMatcher back-end.
+// inter-image edges, and sequence edges across the gaps nothing matched across (bridge_gaps;
+// off is the reference). Works with any Segmenter / SegmentMatcher back-end.
 #include <functional>
 #include <vector>
 
@@ -17,12 +18,14 @@ struct MapBuildConfig {
   int window = 3;           // each image is matched with the next `window` images (docs/reference.md §7.4)
   bool match_area = true;   // area-ratio test while mapping (docs/reference.md §6.2, mapping uses True)
   bool keep_images = true;  // store the teach RGB in the map (needed by `map show`, non-gt matchers)
+  bool bridge_gaps = true;  // join consecutive images that no correspondence joins (sequence_bridges.hpp)
   void validate(const ConfigKey& key = {}) const;
   template <class V>
   void visit(V&& v) {
     v("window", window, "inter-image matching window, images");
     v("match_area", match_area, "area-weighted segment matching while mapping");
     v("keep_images", keep_images, "store the teach images in the map");
+    v("bridge_gaps", bridge_gaps, "join consecutive teach images that no correspondence joins, by segment overlap");
   }
 };
 

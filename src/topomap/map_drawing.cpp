@@ -53,8 +53,9 @@ cv::Mat drawMap(const TopoMap& map, const MapDrawConfig& config) {
   cv::Mat overlay = canvas.clone();
   for (const MapEdge& e : map.graph.edges()) {
     const int ia = map.graph.node(e.a).image, ib = map.graph.node(e.b).image;
-    if (e.kind == EdgeKind::kInter && inView(ia) && inView(ib))
-      cv::line(overlay, pointOf(e.a), pointOf(e.b), cv::Scalar(255, 220, 0), 1, cv::LINE_AA);
+    if (e.kind != EdgeKind::kIntra && inView(ia) && inView(ib))
+      cv::line(overlay, pointOf(e.a), pointOf(e.b),
+               e.kind == EdgeKind::kInter ? cv::Scalar(255, 220, 0) : cv::Scalar(255, 0, 255), 1, cv::LINE_AA);
   }
   cv::addWeighted(overlay, 0.5, canvas, 0.5, 0.0, canvas);
   for (const MapEdge& e : map.graph.edges())

@@ -1,7 +1,7 @@
 #pragma once
 // A picture of a map for people: teach images tiled in a grid, each node a dot at its
-// centroid, intra-image edges in white, inter-image edges in yellow across tiles, the
-// goal node ringed in red.
+// centroid, intra-image edges in white, inter-image edges in yellow across tiles (sequence
+// edges across a gap of the teach run in magenta), the goal node ringed in red.
 #include <opencv2/core/mat.hpp>
 
 #include "core/config_key.hpp"

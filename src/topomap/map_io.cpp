@@ -229,7 +229,7 @@ ObjectGraph graphFromJson(const json& j, int image_count) {
     require(e.is_array() && e.size() == 3, "graph.json: an edge has {} fields: expected 3", e.is_array() ? e.size() : 0);
     const int a = static_cast<int>(r.integerValue(e[0], key + "[0]", 0, last_node));
     const int b = static_cast<int>(r.integerValue(e[1], key + "[1]", 0, last_node));
-    const int kind = static_cast<int>(r.integerValue(e[2], key + "[2] (kind: 0 intra, 1 inter)", 0, 1));
+    const int kind = static_cast<int>(r.integerValue(e[2], key + "[2] (kind: 0 intra, 1 inter, 2 sequence)", 0, 2));
     edges.push_back({a, b, static_cast<EdgeKind>(kind)});
   }
   return ObjectGraph(image_count, std::move(nodes), std::move(edges));

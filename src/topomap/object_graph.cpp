@@ -32,8 +32,8 @@ ObjectGraph::ObjectGraph(int image_count, std::vector<MapNode> nodes, std::vecto
     require(e.a >= 0 && e.a < n && e.b >= 0 && e.b < n, "object graph: edge ({}, {}) outside nodes 0..{}", e.a, e.b,
             n - 1);
     require(e.a != e.b, "object graph: self-loop on node {}", e.a);
-    require(e.kind == EdgeKind::kIntra || e.kind == EdgeKind::kInter, "object graph: edge ({}, {}) has kind {}", e.a,
-            e.b, static_cast<int>(e.kind));
+    require(e.kind == EdgeKind::kIntra || e.kind == EdgeKind::kInter || e.kind == EdgeKind::kSequence,
+            "object graph: edge ({}, {}) has kind {}", e.a, e.b, static_cast<int>(e.kind));
     if (e.a > e.b) std::swap(e.a, e.b);
   }
   // Sort by pair, lighter kind (inter, weight 0) first, then keep one edge per pair.

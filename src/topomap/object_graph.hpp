@@ -1,7 +1,8 @@
 #pragma once
 // The object-level topological graph (docs/reference.md §7): one node per segment of every teach
-// image, intra-image edges (Delaunay neighbours, weight 1) and inter-image edges
-// (segment correspondences, weight 0). Stored as a CSR adjacency for fast searches.
+// image, intra-image edges (Delaunay neighbours, weight 1), inter-image edges (segment
+// correspondences, weight 0) and sequence edges across the teach run's gaps (weight 1,
+// sequence_bridges.hpp). Stored as a CSR adjacency for fast searches.
 #include <cstdint>
 #include <opencv2/core/types.hpp>
 #include <span>
@@ -22,11 +23,13 @@ struct MapNode {
 
 enum class EdgeKind : std::uint8_t {
   kIntra = 0,  // Delaunay neighbours within one image: weight 1
-  kInter = 1,  // data association between images: weight 0
+  kInter = 1,     // data association between images: weight 0
+  kSequence = 2,  // consecutive teach images that nothing else joins: weight 1 (sequence_bridges.hpp)
 };
 
-// Path-length weight of an edge (docs/reference.md §9.3: `margin` weights, intra 1, inter 0).
-inline int edgeWeight(EdgeKind kind) { return kind == EdgeKind::kIntra ? 1 : 0; }
+// Path-length weight of an edge (docs/reference.md §9.3: `margin` weights, intra 1, inter 0;
+// a sequence edge is an unverified step, as far as an intra one).
+inline int edgeWeight(EdgeKind kind) { return kind == EdgeKind::kInter ? 0 : 1; }
 
 struct MapEdge {
   int a = 0, b = 0;  // node ids, a != b

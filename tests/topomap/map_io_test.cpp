@@ -159,7 +159,7 @@ TEST(MapIo, RejectsDamagedMapsWithClearMessages) {
         j["edges"].erase(j["edges"].begin() + 1);
       },
       "distinct edges");
-  rejectsJsonEdit("edge_kind", "graph.json", [](json& j) { j["edges"][0][2] = 5; }, "(kind: 0 intra, 1 inter)' = 5");
+  rejectsJsonEdit("edge_kind", "graph.json", [](json& j) { j["edges"][0][2] = 5; }, "(kind: 0 intra, 1 inter, 2 sequence)' = 5");
   rejectsJsonEdit("node_type", "graph.json", [](json& j) { j["nodes"][0][3] = "left"; },
                   "nodes[0][3] (centroid x)' = \"left\": expected a finite number");
   rejectsJsonEdit("rle", "segments/00000.json", [](json& j) { j["segments"][0]["rle"].push_back(5); }, "runs cover");
