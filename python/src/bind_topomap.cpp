@@ -17,8 +17,8 @@
 #include "topomap/gt_topological.hpp"
 #include "topomap/localizer.hpp"
 #include "topomap/map_builder.hpp"
-#include "topomap/sequence_bridges.hpp"
 #include "topomap/map_io.hpp"
+#include "topomap/sequence_bridges.hpp"
 #include "topomap/teach_run.hpp"
 #include "topomap/topological_goal.hpp"
 
@@ -143,12 +143,10 @@ void bindTopomap(py::module_& parent) {
         }
         map.segments = segments;
         const int n = static_cast<int>(segments.size());
-        std::vector<int> first{0};  // node id of (image i, segment s) = first[i] + s
+        const std::vector<int> first = firstNodeIds(segments);  // node (image i, segment s) = first[i] + s
         std::vector<MapEdge> edges;
-        for (const auto& s : segments) {
-          for (const MapEdge& e : intraImageEdges(s, first.back())) edges.push_back(e);
-          first.push_back(first.back() + static_cast<int>(s.size()));
-        }
+        for (int i = 0; i < n; ++i)
+          for (const MapEdge& e : intraImageEdges(segments[i], first[i])) edges.push_back(e);
         for (const auto& [pair, matches] : correspondences) {
           const auto [i, j] = pair;
           require(i >= 0 && i < n && j >= 0 && j < n && i != j,

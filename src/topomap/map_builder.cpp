@@ -66,8 +66,7 @@ TopoMap buildMap(const std::vector<Observation>& teach, const perception::Segmen
   if (config.keep_images)
     for (const auto& obs : teach) map.images.push_back(obs.rgb.clone());
   std::vector<MapNode> nodes = nodesFromSegments(map.segments);
-  std::vector<int> first(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) first[i + 1] = first[i] + static_cast<int>(map.segments[i].size());
+  const std::vector<int> first = firstNodeIds(map.segments);
   std::vector<std::vector<MapEdge>> edges_of(n);
   parallelFor(n, [&](std::size_t i) {
     std::vector<MapEdge>& edges = edges_of[i];

@@ -6,6 +6,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "topomap/topo_map.hpp"
+
 namespace tango::topomap {
 namespace {
 
@@ -53,8 +55,7 @@ int bestPartner(const perception::Segment& s, const perception::Segments& other)
 std::vector<MapEdge> sequenceBridges(const std::vector<perception::Segments>& segments,
                                      const std::vector<MapEdge>& edges) {
   const int images = static_cast<int>(segments.size());
-  std::vector<int> first(static_cast<std::size_t>(images) + 1, 0);
-  for (int i = 0; i < images; ++i) first[i + 1] = first[i] + static_cast<int>(segments[i].size());
+  const std::vector<int> first = firstNodeIds(segments);
   DisjointSets sets(first.back());
   for (const MapEdge& e : edges) sets.join(e.a, e.b);
   std::vector<MapEdge> bridges;

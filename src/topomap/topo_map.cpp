@@ -16,6 +16,12 @@ std::vector<MapNode> nodesFromSegments(const std::vector<perception::Segments>& 
   return nodes;
 }
 
+std::vector<int> firstNodeIds(const std::vector<perception::Segments>& segments) {
+  std::vector<int> first(segments.size() + 1, 0);
+  for (std::size_t i = 0; i < segments.size(); ++i) first[i + 1] = first[i] + static_cast<int>(segments[i].size());
+  return first;
+}
+
 std::size_t TopoMap::memoryBytes() const {
   std::size_t bytes = sizeof(*this) + graph.memoryBytes();
   for (const auto& im : images) bytes += im.total() * im.elemSize() + sizeof(cv::Mat);

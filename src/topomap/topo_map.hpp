@@ -50,5 +50,8 @@ struct TopoMap {
 
 // Graph nodes for the segments of each image, in order.
 std::vector<MapNode> nodesFromSegments(const std::vector<perception::Segments>& segments);
+// Node id of each image's first segment, one entry per image plus the node count: node
+// (image i, segment s) = first[i] + s.
+std::vector<int> firstNodeIds(const std::vector<perception::Segments>& segments);
 
 }  // namespace tango::topomap
