@@ -19,3 +19,5 @@ set(harness_targets ${TANGO_FUZZ_HARNESSES})
 list(TRANSFORM harness_targets APPEND _fuzz)
 set_target_properties(${harness_targets} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set_target_properties(fuzz_seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+# What `make fuzz` builds: the harnesses and their seeds, not the whole sanitized tree.
+add_custom_target(fuzzers DEPENDS ${harness_targets} fuzz_seeds)

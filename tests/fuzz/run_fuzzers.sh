@@ -28,6 +28,7 @@ mkdir -p "$work"
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:allocator_may_return_null=1:${ASAN_OPTIONS:-}"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:${UBSAN_OPTIONS:-}"
 
+limit=$((seconds * 3 + 300))
 status=0
 printf '%-14s %8s %10s %8s %8s %9s %6s %5s %6s\n' harness seconds execs corpus crashes timeouts leaks oom child
 for h in "${harnesses[@]}"; do
@@ -39,8 +40,21 @@ for h in "${harnesses[@]}"; do
     -rss_limit_mb=3072 -max_len=65536 -print_final_stats=1 -close_fd_mask=1 \
     -artifact_prefix="$dir/artifacts/" >"$log" 2>&1 &
   pid=$!
+  # libFuzzer checks -max_total_time between inputs and runs the whole seed corpus first:
+  # a harness stuck past that (a hang its own -timeout missed) is killed and reported
+  # instead of holding up the rest.
+  (
+    trap 'kill $nap 2>/dev/null; exit 0' TERM
+    sleep "$limit" &
+    nap=$!
+    wait $nap && kill -9 $pid
+  ) >/dev/null 2>&1 &
+  watchdog=$!
   wait $pid
   rc=$?
+  kill $watchdog 2>/dev/null
+  wait $watchdog 2>/dev/null
+  [ $rc -eq 137 ] && echo "  $h: killed after $limit s (stuck; see $log)" >&2
   execs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | tail -1 | awk '{print $2}')
   secs=$(grep -o 'Done [0-9]* runs in [0-9]* second' "$log" | tail -1 | awk '{print $5}')
   corpus=$(find "$dir/corpus" -type f | wc -l)
