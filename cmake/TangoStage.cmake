@@ -74,7 +74,7 @@ function(tango_add_test_suite stage)
   if(NOT sources)
     return()
   endif()
-  add_executable(${stage}_tests ${sources})
+  add_executable(${stage}_tests ${sources} ${PROJECT_SOURCE_DIR}/tests/test_util.cpp)
   target_include_directories(${stage}_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${stage}_tests PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main)
   # Paths are compiled in (test_util.hpp), so tests find them however they are started.

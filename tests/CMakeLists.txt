@@ -20,7 +20,9 @@ if(TANGO_WITH_SIM)
             --jobs 2 --memory-mb ${sweep_memory})
   add_test(NAME kill_resume
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume_test.py --tango $<TARGET_FILE:tango> --kills 10)
-  set_tests_properties(bad_input_sweep kill_resume PROPERTIES TIMEOUT 1200 PROCESSORS 2 LABELS cli)
+  # COST: CTest starts the costliest tests first, so the two slowest are not the last
+  # thing a parallel run waits for (a clean build has no timings of its own yet).
+  set_tests_properties(bad_input_sweep kill_resume PROPERTIES TIMEOUT 1200 PROCESSORS 2 LABELS cli COST 1000)
   # A real single-node Slurm cluster runs a sharded evaluation (tests/cluster/slurm_test.sh,
   # docs/cluster.md). It needs root to start the daemons and skips (exit 77) otherwise.
   add_test(NAME cluster.slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:tango>)

@@ -20,10 +20,14 @@
 
 namespace tango::test {
 
+// The build folder these tests belong to (compiled into tests/test_util.cpp only, so that
+// every other test file compiles the same in any build folder and ccache can share it).
+const std::string& binaryDir();
+
 // <tmp>/tango_tests/<hash of the build folder>: the suites of two builds running at once
 // (two checkouts, or the sanitizer build beside the normal one) never share a folder.
 inline std::filesystem::path testRoot() {
-  return std::filesystem::temp_directory_path() / "tango_tests" / fmt::format("{:016x}", fnv1a64(TANGO_BINARY_DIR));
+  return std::filesystem::temp_directory_path() / "tango_tests" / fmt::format("{:016x}", fnv1a64(binaryDir()));
 }
 
 // A fresh, empty folder for the current test: testRoot()/<suite>.<test>/<name>.
@@ -90,7 +94,7 @@ std::string errorMessage(const F& call) {
 }
 
 // Path of the built `tango` executable and of the source tree (compiled in by CMake).
-inline std::string tangoExe() { return std::string(TANGO_BINARY_DIR) + "/bin/tango"; }
+inline std::string tangoExe() { return binaryDir() + "/bin/tango"; }
 inline std::filesystem::path sourceDir() { return TANGO_SOURCE_DIR; }
 
 // Runs `tango ARGS` (the built binary) in a shell; stdout and stderr are captured together.
