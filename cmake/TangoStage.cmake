@@ -77,7 +77,7 @@ function(tango_add_test_suite stage)
   add_executable(${stage}_tests ${sources} ${PROJECT_SOURCE_DIR}/tests/test_util.cpp)
   target_include_directories(${stage}_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${stage}_tests PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main)
-  # Paths are compiled in (test_util.hpp), so tests find them however they are started.
+  # Paths are compiled in (test_util.hpp; the build folder in test_util.cpp), so tests find them however they are started.
   target_compile_definitions(${stage}_tests PRIVATE TANGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                     TANGO_BINARY_DIR="${PROJECT_BINARY_DIR}")
   # Labelled by stage, so a run can pick whole suites (`ctest -L core`, make check-sanitize).

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git
-  ccache                                 # the robot and sanitizer builds reuse what the others compiled
+  ccache                                 # the robot build reuses what the main build compiled
   libopencv-dev libopencv-contrib-dev    # imgproc, features2d, ximgproc, dnn, imgcodecs, videoio
   libeigen3-dev
   librecast-dev                          # Recast/Detour navmesh
