@@ -6,8 +6,9 @@
 // matches nothing. Instead, after `after_steps` lost steps in a row it turns in place, to
 // the side it last turned while localised, until a view matches again or it has turned
 // `max_turn_rad`; then the controller drives for another `after_steps` steps before it
-// turns again. after_steps = 0 is the reference's behaviour. On 36 full-length no-gt
-// episodes, 5 and 10 steps both took TANGO from 17 to 22 successes (docs/results.md).
+// turns again. after_steps = 0 is the reference's behaviour. With frame-to-frame tracking
+// (whose steps count as lost here), turning after 10 steps gives TANGO 230 successes of the
+// 324 no-gt runs of the 108-episode benchmark, against 202 after 5 (docs/results.md).
 #include <optional>
 
 #include "core/config_key.hpp"
@@ -16,7 +17,7 @@
 namespace tango::nav {
 
 struct LostRecoveryConfig {
-  int after_steps = 5;            // lost steps in a row before turning; 0 = off (the reference)
+  int after_steps = 10;           // lost steps in a row before turning; 0 = off (the reference)
   double turn_rad = 0.3;          // yaw per step while turning
   double max_turn_rad = 6.283185307179586;  // turning gives up after this much (one full turn)
   void validate(const ConfigKey& key = {}) const;

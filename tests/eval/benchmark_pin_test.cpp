@@ -67,7 +67,7 @@ TEST(BenchmarkPin, SuccessCountsPerControllerAndGoalSource) {
 // The same houses with no ground truth: classical perception (graph segments, SIFT
 // matching, depth-plane traversability), known and unknown start image, with the
 // localiser's frame-to-frame tracking (30 steps) and the Navigator's lost recovery
-// (turning in place after 5 unmatched steps), both defaults, and, from the unknown start,
+// (turning in place after 10 unmatched steps), both defaults, and, from the unknown start,
 // without either (track_steps = after_steps = 0, the reference's behaviour).
 TEST(BenchmarkPin, NoGtSuccessCountsPerControllerAndStartImage) {
   const auto dir = test::tempDir("pin_nogt");
@@ -113,19 +113,23 @@ TEST(BenchmarkPin, NoGtSuccessCountsPerControllerAndStartImage) {
       continue;
     }
     // With tracking, TANGO's house-2 run is not the reference's from step 31, where the map
-    // matches nothing: tracked costs steer it where the reference heads for the farthest
-    // point. It circles in the room beside the chair for its 500 steps (tracked in 209,
-    // lost in 9) and ends 2.2 m from it, from either start. Single runs are chaotic here:
-    // track_steps 0, 1 and 4 reach the chair, 2, 8 and 30 do not; on the 324 runs of the
-    // 108-episode benchmark tracking gains 7 (docs/results.md, "Frame-to-frame tracking").
-    EXPECT_EQ(successes["no-gt/tango"], 2) << setup.name;
-    EXPECT_EQ(tango_house2.outcome, Outcome::kExceededSteps) << setup.name;
+    // matches nothing: tracked costs steer it (122 of its 299 steps tracked, 1 lost) where
+    // the reference heads for the farthest point, and it reaches the chair from either start.
+    // Turning after 10 unmatched steps is what brings it there: after 5 (the default before
+    // the 108-episode benchmark chose 10, docs/results.md "Lost recovery") it circled in
+    // the room beside the chair for its 500 steps and ended 2.2 m from it.
+    EXPECT_EQ(successes["no-gt/tango"], 3) << setup.name;
+    EXPECT_EQ(tango_house2.outcome, Outcome::kSuccess) << setup.name;
     EXPECT_GT(tango_house2.tracked_fraction, 0.3) << setup.name;
     EXPECT_LT(tango_house2.lost_fraction, 0.05) << setup.name;
-    // RoboHop reaches all three, never lost: from the known start its house-2 views always
-    // match; from the unknown start tracking carries it through 77 of its 236 steps.
+    // RoboHop reaches all three: from the known start its house-2 views always match (61
+    // steps, never lost); from the unknown start tracking carries it through 93 of its 277
+    // steps and it is lost in 5.
     EXPECT_EQ(successes["no-gt/robohop"], 3) << setup.name;
-    EXPECT_EQ(robohop_house2.lost_fraction, 0.0) << setup.name;
+    EXPECT_LT(robohop_house2.lost_fraction, 0.05) << setup.name;
+    if (setup.start == StartImage::kKnown) {
+      EXPECT_EQ(robohop_house2.lost_fraction, 0.0);
+    }
   }
 }
 
