@@ -7,7 +7,7 @@
 // the side it last turned while localised, until a view matches again or it has turned
 // `max_turn_rad`; then the controller drives for another `after_steps` steps before it
 // turns again. after_steps = 0 is the reference's behaviour. With frame-to-frame tracking
-// (whose steps count as lost here), turning after 10 steps gives TANGO 230 successes of the
+// (whose steps count as lost here), turning after 10 steps gives TANGO 229 successes of the
 // 324 no-gt runs of the 108-episode benchmark, against 202 after 5 (docs/results.md).
 #include <optional>
 
