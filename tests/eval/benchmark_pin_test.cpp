@@ -116,7 +116,7 @@ TEST(BenchmarkPin, NoGtSuccessCountsPerControllerAndStartImage) {
     // matches nothing: tracked costs steer it (122 of its 299 steps tracked, 1 lost) where
     // the reference heads for the farthest point, and it reaches the chair from either start.
     // Turning after 10 unmatched steps is what brings it there: after 5 (the default before
-    // the 108-episode benchmark chose 10, docs/results.md "Lost recovery") it circled in
+    // the 108-episode benchmark chose 10, docs/results.md "Turning after 10 unmatched steps") it circled in
     // the room beside the chair for its 500 steps and ended 2.2 m from it.
     EXPECT_EQ(successes["no-gt/tango"], 3) << setup.name;
     EXPECT_EQ(tango_house2.outcome, Outcome::kSuccess) << setup.name;
