@@ -137,6 +137,7 @@ void bindEval(py::module_& parent) {
       .def_readonly("fallback_fraction", &EpisodeResult::fallback_fraction)
       .def_readonly("lost_fraction", &EpisodeResult::lost_fraction)
       .def_readonly("tracked_fraction", &EpisodeResult::tracked_fraction)
+      .def_readonly("localized_fraction", &EpisodeResult::localized_fraction)
       .def_readonly("wall_time_s", &EpisodeResult::wall_time_s)
       .def_property_readonly("success", &EpisodeResult::success)
       .def("to_dict", [](const EpisodeResult& r) { return jsonToPython(toJson(r)); }, "The results.jsonl line.");

@@ -242,7 +242,10 @@ void bindTopomap(py::module_& parent) {
       .value("TRACKED", LocalizeStatus::kTracked)
       .value("LOST", LocalizeStatus::kLost)
       .value("NO_SEGMENTS", LocalizeStatus::kNoSegments);
-  py::class_<NodeMatch>(m, "NodeMatch").def_readonly("query_segment", &NodeMatch::query_segment).def_readonly("node", &NodeMatch::node);
+  py::class_<NodeMatch>(m, "NodeMatch")
+      .def_readonly("query_segment", &NodeMatch::query_segment)
+      .def_readonly("node", &NodeMatch::node)
+      .def_readonly("votes", &NodeMatch::votes);
   py::class_<LocalizeResult>(m, "LocalizeResult")
       .def_readonly("status", &LocalizeResult::status)
       .def_readonly("image", &LocalizeResult::image)

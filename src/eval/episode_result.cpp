@@ -45,6 +45,7 @@ nlohmann::json toJson(const EpisodeResult& r) {
           {"fallback_fraction", r.fallback_fraction},
           {"lost_fraction", r.lost_fraction},
           {"tracked_fraction", r.tracked_fraction},
+          {"localized_fraction", r.localized_fraction},
           {"wall_time_s", r.wall_time_s},
           {"tango_version", p.tango_version},
           {"git_commit", p.git_commit},
@@ -105,6 +106,7 @@ EpisodeResult episodeResultFromJson(const nlohmann::json& j) {
   r.lost_fraction = field<double>(j, "lost_fraction");
   // Results written before tracking existed had no tracked steps.
   r.tracked_fraction = j.contains("tracked_fraction") ? field<double>(j, "tracked_fraction") : 0.0;
+  r.localized_fraction = j.contains("localized_fraction") ? field<double>(j, "localized_fraction") : 0.0;
   r.wall_time_s = field<double>(j, "wall_time_s");
   Provenance& p = r.provenance;
   p.tango_version = field<std::string>(j, "tango_version");

@@ -48,6 +48,9 @@ struct EpisodeResult {
   double fallback_fraction = 0;  // steps on the RoboHop fallback / steps (TANGO only)
   double lost_fraction = 0;      // steps the localiser reported lost (no-gt)
   double tracked_fraction = 0;   // steps it tracked from the previous view, no map match (no-gt)
+  // Steps whose teach-image estimate is within kLocalizationToleranceImages of the teach
+  // pose nearest the robot (nearestTeachPose; no-gt, else 0).
+  double localized_fraction = 0;
   double wall_time_s = 0;
   Provenance provenance;
 

@@ -146,7 +146,7 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
   result.start_geodesic_m = navmesh.geodesicDistance(agent.pose().position, goal.position);
   std::vector<Vec3d> positions{agent.pose().position};
   std::vector<Pose> poses{agent.pose()};
-  int fallback_steps = 0, lost_steps = 0, tracked_steps = 0;
+  int fallback_steps = 0, lost_steps = 0, tracked_steps = 0, localized_steps = 0;
   Observation obs;
   for (int step = 0;; ++step) {
     const double d = navmesh.geodesicDistance(agent.pose().position, goal.position);
@@ -171,6 +171,10 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
     if (tango && s.control.acting == control::ActingController::kRoboHop) ++fallback_steps;
     // The localiser's estimate (topological source only; kept from the last match while lost).
     const std::optional<int> teach_image = no_gt ? s.image : std::nullopt;
+    if (teach_image &&
+        std::abs(*teach_image - nearestTeachPose(episode_.teach_poses, agent.pose(), goal.image)) <=
+            kLocalizationToleranceImages)
+      ++localized_steps;
     if (trace) {
       trace->acting.push_back(s.control.acting);
       TrajectoryStep& ts = trace->steps.emplace_back();
@@ -198,6 +202,7 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
   result.fallback_fraction = result.steps > 0 ? static_cast<double>(fallback_steps) / result.steps : 0.0;
   result.lost_fraction = result.steps > 0 ? static_cast<double>(lost_steps) / result.steps : 0.0;
   result.tracked_fraction = result.steps > 0 ? static_cast<double>(tracked_steps) / result.steps : 0.0;
+  result.localized_fraction = result.steps > 0 ? static_cast<double>(localized_steps) / result.steps : 0.0;
   if (trace) {
     trace->positions = std::move(positions);
     trace->poses = std::move(poses);

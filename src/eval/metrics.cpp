@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.hpp"
 
@@ -20,6 +21,21 @@ Outcome outcomeFromName(const std::string& name) {
   for (Outcome o : {Outcome::kSuccess, Outcome::kExceededSteps, Outcome::kError})
     if (name == outcomeName(o)) return o;
   fail("outcome '{}': expected success, exceeded_steps or error", name);
+}
+
+int nearestTeachPose(std::span<const Pose> teach, const Pose& pose, int last) {
+  require(!teach.empty(), "nearest teach pose: no teach poses");
+  require(last >= 0 && last < static_cast<int>(teach.size()), "nearest teach pose: last {} outside 0..{}", last,
+          teach.size() - 1);
+  int best = 0;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= last; ++i) {
+    const Vec3d d = teach[i].position - pose.position;
+    const double cost =
+        std::hypot(d.x(), d.z()) + kTeachPoseYawWeightMPerRad * std::abs(wrapAngle(teach[i].yaw_rad - pose.yaw_rad));
+    if (cost < best_cost) best = i, best_cost = cost;
+  }
+  return best;
 }
 
 double pathLength(const std::vector<Vec3d>& positions) {

@@ -22,6 +22,7 @@
 
 #include "core/observation.hpp"
 #include "eval/eval_config.hpp"
+#include "eval/metrics.hpp"
 #include "eval/world.hpp"
 #include "perception/segments.hpp"
 #include "sim/episode.hpp"
@@ -34,7 +35,7 @@ struct PerceptionCheckOptions {
   int views_per_pose = 4;        // robot views per teach pose, interpolated along the teach path: the
                                  // robot moves 0.05 m a step, teach poses are 0.2-0.25 m apart, and the
                                  // localiser's history vote (docs/reference.md §8) assumes several steps per image
-  int localization_tolerance = 2;  // an estimate within this many teach images of the truth is correct
+  int localization_tolerance = kLocalizationToleranceImages;  // an estimate this near the truth is correct
   void validate() const;         // tango::Error naming the field
 };
 

@@ -39,6 +39,12 @@ std::vector<std::string> names(const std::vector<E>& values) {
   return out;
 }
 
+// Only no-gt runs localise against the map; the others have no estimate to score.
+bool noGt(const GroupStats& g) { return g.goal_source == nav::GoalSourceKind::kTopological; }
+std::string localizedPercent(const GroupStats& g) {
+  return noGt(g) ? fmt::format("{:.1f}", 100.0 * g.mean_localized_fraction) : "–";
+}
+
 }  // namespace
 
 std::vector<GroupStats> groupResults(const std::vector<EpisodeResult>& results) {
@@ -64,6 +70,7 @@ std::vector<GroupStats> groupResults(const std::vector<EpisodeResult>& results) 
     g.mean_fallback_fraction += r.fallback_fraction;
     g.mean_lost_fraction += r.lost_fraction;
     g.mean_tracked_fraction += r.tracked_fraction;
+    g.mean_localized_fraction += r.localized_fraction;
   }
   std::vector<GroupStats> out;
   for (auto& [key, g] : by_key) {
@@ -72,7 +79,7 @@ std::vector<GroupStats> groupResults(const std::vector<EpisodeResult>& results) 
     g.success_ci = wilsonInterval(g.successes, g.episodes);
     for (double* mean : {&g.mean_spl, &g.mean_soft_spl, &g.mean_num_steps, &g.mean_distance_to_goal,
                          &g.mean_collisions, &g.mean_fallback_fraction, &g.mean_lost_fraction,
-                         &g.mean_tracked_fraction})
+                         &g.mean_tracked_fraction, &g.mean_localized_fraction})
       *mean /= n;
     out.push_back(g);
   }
@@ -142,16 +149,16 @@ std::string summaryMarkdown(const std::vector<GroupStats>& groups) {
 
   md += "\n## All groups\n\n| controller | goal source | difficulty | goals | max steps | episodes | success % | "
         "95 % CI | SPL | soft-SPL | num steps | distance to goal (m) | collisions | fallback % | lost % | tracked % | "
-        "errors |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "loc ±2 % | errors |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& g : groups)
     md += fmt::format(
         "| {} | {} | {} | {} | {} | {} | {:.1f} | {:.1f}–{:.1f} | {:.3f} | {:.3f} | {:.1f} | {:.2f} | {:.1f} | {:.1f} | "
-        "{:.1f} | {:.1f} | {} |\n",
+        "{:.1f} | {:.1f} | {} | {} |\n",
         enumName(g.controller), enumName(g.goal_source), enumName(g.difficulty), enumName(g.goals), g.max_steps,
         g.episodes, g.success_pct,
         100.0 * g.success_ci.low, 100.0 * g.success_ci.high, g.mean_spl, g.mean_soft_spl, g.mean_num_steps,
         g.mean_distance_to_goal, g.mean_collisions, 100.0 * g.mean_fallback_fraction, 100.0 * g.mean_lost_fraction,
-        100.0 * g.mean_tracked_fraction, g.errors);
+        100.0 * g.mean_tracked_fraction, localizedPercent(g), g.errors);
   return md;
 }
 
@@ -159,14 +166,15 @@ std::string summaryCsv(const std::vector<GroupStats>& groups) {
   std::string csv =
       "controller,goal_source,difficulty,goals,max_steps,episodes,successes,errors,success,success_ci_low,"
       "success_ci_high,spl,soft_spl,num_steps,distance_to_goal,collisions,fallback_fraction,lost_fraction,"
-      "tracked_fraction\n";
+      "tracked_fraction,localized_fraction\n";
   for (const auto& g : groups)
-    csv += fmt::format("{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f},{:.3f},{:.2f},{:.4f},{:.4f},{:.4f}\n",
+    csv += fmt::format("{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f},{:.3f},{:.2f},{:.4f},{:.4f},{:.4f},{}\n",
                        enumName(g.controller), enumName(g.goal_source), enumName(g.difficulty), enumName(g.goals),
                        g.max_steps, g.episodes, g.successes,
                        g.errors, g.success_pct / 100.0, g.success_ci.low, g.success_ci.high, g.mean_spl,
                        g.mean_soft_spl, g.mean_num_steps, g.mean_distance_to_goal, g.mean_collisions,
-                       g.mean_fallback_fraction, g.mean_lost_fraction, g.mean_tracked_fraction);
+                       g.mean_fallback_fraction, g.mean_lost_fraction, g.mean_tracked_fraction,
+                       noGt(g) ? fmt::format("{:.4f}", g.mean_localized_fraction) : std::string());
   return csv;
 }
 

@@ -35,6 +35,7 @@ struct GroupStats {
   double mean_fallback_fraction = 0;
   double mean_lost_fraction = 0;
   double mean_tracked_fraction = 0;
+  double mean_localized_fraction = 0;  // no-gt groups only (EpisodeResult::localized_fraction)
 };
 
 std::vector<GroupStats> groupResults(const std::vector<EpisodeResult>& results);

@@ -77,7 +77,6 @@ struct Localizer::Search {
   const perception::Segments& segments;
   std::vector<NodeMatch> matches;
   std::vector<int> match_image;  // image of each match
-  std::vector<int> match_votes;  // its shared keypoint matches
 };
 
 Localizer::Localizer(const TopoMap& map, const perception::SegmentMatcher& matcher,
@@ -120,9 +119,8 @@ void Localizer::matchWindow(Search& s, int begin, int end) {
     // match_area = False for localisation (docs/reference.md §6.2, goal_gen.match_area).
     for (const auto& m : matcher_->match(*s.query, s.segments, *features_[i], map_->segments[i], false)) {
       if (m.target < 0 || m.target >= map_->graph.nodeCountOf(i)) continue;
-      s.matches.push_back({m.source, first + m.target});
+      s.matches.push_back({m.source, first + m.target, m.votes});
       s.match_image.push_back(i);
-      s.match_votes.push_back(m.votes);
       ++counts_[i];
     }
   }
@@ -149,12 +147,10 @@ bool Localizer::placeSearch(Search& s, LocalizeResult& result) {
       continue;
     }
     s.matches[kept] = s.matches[k];
-    s.match_votes[kept] = s.match_votes[k];
     s.match_image[kept++] = image;
   }
   s.matches.resize(kept);
   s.match_image.resize(kept);
-  s.match_votes.resize(kept);
   if (best < 0 || static_cast<int>(kept) <= config_.min_num_matches) return false;
   filter_->reset(best);
   return true;
@@ -206,7 +202,7 @@ bool Localizer::trackSearch(const Search& s, LocalizeResult& result) {
   std::vector<NodeMatch> inherited;
   for (const auto& m : matcher_->match(*s.query, s.segments, *track_->features, track_->segments, true))
     for (const auto& t : track_->matches)
-      if (t.query_segment == m.target) inherited.push_back({m.source, t.node});
+      if (t.query_segment == m.target) inherited.push_back({m.source, t.node, t.votes});
   if (static_cast<int>(inherited.size()) <= config_.min_num_matches) return false;
   result.status = LocalizeStatus::kTracked;
   result.matches = std::move(inherited);
@@ -225,7 +221,7 @@ LocalizeResult Localizer::localize(const Observation& obs, std::shared_ptr<const
   }
   std::fill(searched_.begin(), searched_.end(), 0);
   std::fill(counts_.begin(), counts_.end(), 0);
-  Search s{obs, std::move(features), segments, {}, {}, {}};
+  Search s{obs, std::move(features), segments, {}, {}};
   const int ub_cap = goal_image_ + 1;
   if (started_) {
     windowSearch(s, result);
@@ -257,7 +253,7 @@ LocalizeResult Localizer::localize(const Observation& obs, std::shared_ptr<const
   // The filter's evidence per image: matched segments, or their votes (bayes, evidence = votes).
   const bool votes = config_.filter == IndexFilterKind::kBayes && config_.evidence == FilterEvidence::kVotes;
   std::fill(counts_.begin(), counts_.end(), 0);
-  for (std::size_t k = 0; k < s.matches.size(); ++k) counts_[s.match_image[k]] += votes ? s.match_votes[k] : 1;
+  for (std::size_t k = 0; k < s.matches.size(); ++k) counts_[s.match_image[k]] += votes ? s.matches[k].votes : 1;
   result.image = filter_->step(counts_);
   result.matches = std::move(s.matches);
   if (config_.track_steps > 0) track_ = Track{s.query, s.segments, result.matches, 0};  // off: no per-step copy

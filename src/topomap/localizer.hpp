@@ -25,6 +25,7 @@ namespace tango::topomap {
 struct NodeMatch {
   int query_segment = -1;
   int node = -1;
+  int votes = 1;  // shared keypoint matches behind it (1 for gt perception)
 };
 
 enum class LocalizeStatus {

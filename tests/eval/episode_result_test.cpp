@@ -20,6 +20,7 @@ EpisodeResult sample() {
   r.steps = 87;
   r.lost_fraction = 0.25;
   r.tracked_fraction = 0.125;
+  r.localized_fraction = 0.625;
   return r;
 }
 
@@ -31,6 +32,10 @@ TEST(EpisodeResult, JsonRoundTripKeepsTheStartImage) {
   EXPECT_EQ(back.steps, 87);
   EXPECT_DOUBLE_EQ(back.lost_fraction, 0.25);
   EXPECT_DOUBLE_EQ(back.tracked_fraction, 0.125);
+  EXPECT_DOUBLE_EQ(back.localized_fraction, 0.625);
+  nlohmann::json old = toJson(sample());  // written before the field existed
+  old.erase("localized_fraction");
+  EXPECT_DOUBLE_EQ(episodeResultFromJson(old).localized_fraction, 0.0);
 }
 
 TEST(EpisodeResult, LinesWrittenBeforeTheStartImageFieldReadAsKnown) {

@@ -32,6 +32,27 @@ TEST(Metrics, ProgressClampsAtZero) {
   EXPECT_DOUBLE_EQ(progress(true, 4.0, 9.0), 1.0);
 }
 
+TEST(Metrics, NearestTeachPoseWeighsHeadingWhereTheRunTurnsInPlace) {
+  // A run along +x, then three in-place turns at x = 1 (0.5, 1.0, 1.5 rad).
+  const auto pose = [](double x, double yaw) {
+    Pose p;
+    p.position = Vec3d(x, 0.0, 0.0);
+    p.yaw_rad = yaw;
+    return p;
+  };
+  const std::vector<Pose> teach{pose(0, 0), pose(0.5, 0), pose(1, 0), pose(1, 0.5), pose(1, 1.0), pose(1, 1.5)};
+  EXPECT_EQ(nearestTeachPose(teach, pose(0.6, 0.0), 5), 1);
+  EXPECT_EQ(nearestTeachPose(teach, pose(1.0, 1.1), 5), 4);  // the heading picks among poses at one place
+  EXPECT_EQ(nearestTeachPose(teach, pose(1.0, 1.4), 3), 3);  // poses after `last` are not candidates
+  // Headings wrap: -3 rad is 1.78 rad from 1.5 across ±π (4.5 without wrapping, and pose 2 would win).
+  EXPECT_EQ(nearestTeachPose(teach, pose(1.0, -3.0), 5), 5);
+  EXPECT_EQ(nearestTeachPose(teach, pose(1.0, 2 * 3.14159265358979 + 1.0), 5), 4);
+  // Off the path, distance and heading add: 0.2 m + 0.2 rad (pose 2) beats 0.2 m + 0.3 rad (pose 3).
+  EXPECT_EQ(nearestTeachPose(teach, pose(0.8, 0.2), 5), 2);
+  EXPECT_THROW(nearestTeachPose({}, pose(0, 0), 0), Error);
+  EXPECT_THROW(nearestTeachPose(teach, pose(0, 0), 6), Error);
+}
+
 TEST(Metrics, OutcomeNamesRoundTrip) {
   for (Outcome o : {Outcome::kSuccess, Outcome::kExceededSteps, Outcome::kError})
     EXPECT_EQ(outcomeFromName(outcomeName(o)), o);

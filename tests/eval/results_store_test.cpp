@@ -114,6 +114,23 @@ TEST(Report, TableOneCountsAndPercentages) {
       << summaryCsv(groups);
 }
 
+TEST(Report, LocalizedShareOnlyForNoGtGroups) {
+  std::vector<EpisodeResult> rs{makeResult("a", "tango", "hard", true, 0.8), makeResult("b", "tango", "hard", true, 0.8)};
+  for (auto& r : rs) {
+    r.key.goal_source = nav::GoalSourceKind::kTopological;
+    r.localized_fraction = r.key.episode_id == "a" ? 0.5 : 0.75;
+  }
+  rs.push_back(makeResult("a", "tango", "hard", true, 0.8));  // gt-metric: no estimate to score
+  const auto groups = groupResults(rs);
+  ASSERT_EQ(groups.size(), 2u);
+  const std::string csv = summaryCsv(groups), md = summaryMarkdown(groups);
+  EXPECT_NE(csv.find("tango,no-gt,hard,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",0.6250\n"), std::string::npos) << csv;  // the mean of 0.5 and 0.75
+  EXPECT_NE(csv.find(",\n"), std::string::npos) << csv;        // gt-metric's column is empty
+  EXPECT_NE(md.find("| 62.5 | 0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| – | 0 |"), std::string::npos) << md;
+}
+
 TEST(Report, WritesFilesFromResults) {
   const auto dir = test::tempDir("report");
   EXPECT_THROW(writeReport(dir), Error);
