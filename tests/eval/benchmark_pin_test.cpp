@@ -92,11 +92,16 @@ TEST(BenchmarkPin, NoGtSuccessCountsPerControllerAndStartImage) {
     for (const auto& [group, n] : runs) EXPECT_EQ(n, 3) << group;
     const EpisodeResult& robohop_house2 = by_run.at("no-gt/robohop/house0002_ep00_chair_90");
     const EpisodeResult& tango_house2 = by_run.at("no-gt/tango/house0002_ep00_chair_90");
-    // Houses 0 and 1: both controllers reach the goal in every setup, never lost.
+    // Houses 0 and 1: both controllers reach the goal in every setup, never lost. Their
+    // estimates are within ±2 images of the teach pose nearest the robot in 52-75 % of the
+    // steps. In house 1's TANGO run the robot drives 0.2-0.3 m beside the teach path,
+    // turned up to 0.5 rad from it, and the estimate is up to 4 images behind, then up to
+    // 3 ahead (docs/results.md, "Localisation along the robot's own path").
     for (const auto& [run, r] : by_run) {
       if (run.find("/house0002_") == std::string::npos) {
         EXPECT_TRUE(r.success()) << setup.name << " " << run;
         EXPECT_EQ(r.lost_fraction, 0.0) << setup.name << " " << run;
+        if (!setup.reference) EXPECT_GT(r.localized_fraction, 0.5) << setup.name << " " << run;
       }
     }
     if (setup.reference) {
@@ -122,6 +127,8 @@ TEST(BenchmarkPin, NoGtSuccessCountsPerControllerAndStartImage) {
     EXPECT_EQ(tango_house2.outcome, Outcome::kSuccess) << setup.name;
     EXPECT_GT(tango_house2.tracked_fraction, 0.3) << setup.name;
     EXPECT_LT(tango_house2.lost_fraction, 0.05) << setup.name;
+    // Tracked and circling, it is within ±2 images of the nearest teach pose in 21 % of them.
+    EXPECT_GT(tango_house2.localized_fraction, 0.2) << setup.name;
     // RoboHop reaches all three: from the known start its house-2 views always match (61
     // steps, never lost); from the unknown start tracking carries it through 93 of its 277
     // steps and it is lost in 5.
