@@ -26,7 +26,7 @@ double spl(bool success, double shortest_m, double travelled_m);
 // Localisation is correct within this many teach images of the true one (no-gt runs and
 // `tango perception check`).
 inline constexpr int kLocalizationToleranceImages = 2;
-// Heading difference that weighs as much as one metre of distance in nearestTeachPose.
+// In nearestTeachPose, one radian of heading difference weighs as much as this many metres.
 inline constexpr double kTeachPoseYawWeightMPerRad = 0.5;
 
 // The index of the teach pose among teach[0..last] nearest `pose`: planar (xz) distance plus
