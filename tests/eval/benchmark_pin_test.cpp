@@ -101,7 +101,9 @@ TEST(BenchmarkPin, NoGtSuccessCountsPerControllerAndStartImage) {
       if (run.find("/house0002_") == std::string::npos) {
         EXPECT_TRUE(r.success()) << setup.name << " " << run;
         EXPECT_EQ(r.lost_fraction, 0.0) << setup.name << " " << run;
-        if (!setup.reference) EXPECT_GT(r.localized_fraction, 0.5) << setup.name << " " << run;
+        if (!setup.reference) {
+          EXPECT_GT(r.localized_fraction, 0.5) << setup.name << " " << run;
+        }
       }
     }
     if (setup.reference) {
