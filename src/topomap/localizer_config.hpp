@@ -42,7 +42,7 @@ struct LocalizerConfig {
   double motion_stay = 0.7;        // bayes: probability of staying at the same image in one step
   double motion_backward = 0.1;    // bayes: probability of moving back (forward gets the rest)
   FilterEvidence evidence = FilterEvidence::kVotes;  // bayes: what an image's matches weigh
-  double match_weight = 0.1;       // bayes: log-likelihood added per vote (or per matched segment)
+  double match_weight = 0.05;      // bayes: log-likelihood added per vote (or per matched segment); docs/results.md
   double uniform_mixing = 0.01;    // bayes: belief mixed with uniform each step (recovers from a wrong peak)
   void validate(const ConfigKey& key = {}) const;
   template <class V>

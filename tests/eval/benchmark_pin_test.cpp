@@ -93,10 +93,11 @@ TEST(BenchmarkPin, NoGtSuccessCountsPerControllerAndStartImage) {
     const EpisodeResult& robohop_house2 = by_run.at("no-gt/robohop/house0002_ep00_chair_90");
     const EpisodeResult& tango_house2 = by_run.at("no-gt/tango/house0002_ep00_chair_90");
     // Houses 0 and 1: both controllers reach the goal in every setup, never lost. Their
-    // estimates are within ±2 images of the teach pose nearest the robot in 52-75 % of the
+    // estimates are within ±2 images of the teach pose nearest the robot in 58-85 % of the
     // steps. In house 1's TANGO run the robot drives 0.2-0.3 m beside the teach path,
-    // turned up to 0.5 rad from it, and the estimate is up to 4 images behind, then up to
-    // 3 ahead (docs/results.md, "Localisation along the robot's own path").
+    // turned up to 0.5 rad from it, and (at match_weight 0.1) the estimate was up to 4
+    // images behind, then up to 3 ahead (docs/results.md, "Localisation along the robot's
+    // own path").
     for (const auto& [run, r] : by_run) {
       if (run.find("/house0002_") == std::string::npos) {
         EXPECT_TRUE(r.success()) << setup.name << " " << run;
@@ -111,29 +112,29 @@ TEST(BenchmarkPin, NoGtSuccessCountsPerControllerAndStartImage) {
       EXPECT_EQ(successes["no-gt/tango"], 3);
       EXPECT_LE(tango_house2.lost_fraction, 0.05);
       // From the unknown start the belief begins from the place search, not peaked at the
-      // start image: RoboHop's estimates in house 2 part from the known-start run at step 8,
-      // a relocalisation at step 52 jumps from image 40 to 44, and without recovery it
-      // drives on lost (47 % of its steps) and runs out of them.
-      EXPECT_EQ(successes["no-gt/robohop"], 2);
-      EXPECT_EQ(robohop_house2.outcome, Outcome::kExceededSteps);
-      EXPECT_GT(robohop_house2.lost_fraction, 0.3);
+      // start image, and without tracking RoboHop drives on lost through 19 of its 98
+      // house-2 steps before it reaches the chair. (With the filter's match_weight at 0.1,
+      // the default before docs/results.md "Localisation along the robot's own path" chose
+      // 0.05, it was lost in 47 % of its steps and ran out of them.)
+      EXPECT_EQ(successes["no-gt/robohop"], 3);
+      EXPECT_EQ(robohop_house2.outcome, Outcome::kSuccess);
+      EXPECT_GT(robohop_house2.lost_fraction, 0.1);
       continue;
     }
-    // With tracking, TANGO's house-2 run is not the reference's from step 31, where the map
-    // matches nothing: tracked costs steer it (122 of its 299 steps tracked, 1 lost) where
-    // the reference heads for the farthest point, and it reaches the chair from either start.
-    // Turning after 10 unmatched steps is what brings it there: after 5 (the default before
-    // the 108-episode benchmark chose 10, docs/results.md "Turning after 10 unmatched steps") it circled in
-    // the room beside the chair for its 500 steps and ended 2.2 m from it.
+    // With tracking, where the map matches nothing tracked costs steer TANGO's house-2 run
+    // (37 of its 124 steps tracked, none lost) and it reaches the chair from either start.
+    // With match_weight 0.1 it took 299 steps (122 tracked); with that and turning after 5
+    // unmatched steps instead of 10 it circled beside the chair for 500 steps
+    // (docs/results.md, "Turning after 10 unmatched steps").
     EXPECT_EQ(successes["no-gt/tango"], 3) << setup.name;
     EXPECT_EQ(tango_house2.outcome, Outcome::kSuccess) << setup.name;
-    EXPECT_GT(tango_house2.tracked_fraction, 0.3) << setup.name;
+    EXPECT_GT(tango_house2.tracked_fraction, 0.25) << setup.name;
     EXPECT_LT(tango_house2.lost_fraction, 0.05) << setup.name;
-    // Tracked and circling, it is within ±2 images of the nearest teach pose in 21 % of them.
+    // Tracked through a third of it, it is within ±2 images of the nearest teach pose in 23 %.
     EXPECT_GT(tango_house2.localized_fraction, 0.2) << setup.name;
-    // RoboHop reaches all three: from the known start its house-2 views always match (61
-    // steps, never lost); from the unknown start tracking carries it through 93 of its 277
-    // steps and it is lost in 5.
+    // RoboHop reaches all three: from the known start its house-2 views always match (59
+    // steps, never lost); from the unknown start tracking carries it through 16 of its 120
+    // steps and it is lost in 1.
     EXPECT_EQ(successes["no-gt/robohop"], 3) << setup.name;
     EXPECT_LT(robohop_house2.lost_fraction, 0.05) << setup.name;
     if (setup.start == StartImage::kKnown) {
