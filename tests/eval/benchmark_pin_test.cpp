@@ -94,10 +94,10 @@ TEST(BenchmarkPin, NoGtSuccessCountsPerControllerAndStartImage) {
     const EpisodeResult& tango_house2 = by_run.at("no-gt/tango/house0002_ep00_chair_90");
     // Houses 0 and 1: both controllers reach the goal in every setup, never lost. Their
     // estimates are within ±2 images of the teach pose nearest the robot in 58-85 % of the
-    // steps. In house 1's TANGO run the robot drives 0.2-0.3 m beside the teach path,
-    // turned up to 0.5 rad from it, and (at match_weight 0.1) the estimate was up to 4
-    // images behind, then up to 3 ahead (docs/results.md, "Localisation along the robot's
-    // own path").
+    // steps. In house 1's TANGO run at match_weight 0.1 the robot drove 0.2-0.3 m beside
+    // the teach path, turned up to 0.5 rad from it, and the estimate was up to 4 images
+    // behind, then up to 3 ahead (docs/results.md, "Localisation along the robot's own
+    // path").
     for (const auto& [run, r] : by_run) {
       if (run.find("/house0002_") == std::string::npos) {
         EXPECT_TRUE(r.success()) << setup.name << " " << run;
