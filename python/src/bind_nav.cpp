@@ -203,6 +203,8 @@ void bindNav(py::module_& parent) {
       .def_property_readonly("localization", [](const NavStep& s) { return enumName(s.localization); },
                              "localized | relocalized | tracked | lost")
       .def_property_readonly("image", [](const NavStep& s) { return orNone(s.image); }, "teach-image estimate")
+      .def_property_readonly("confidence", [](const NavStep& s) { return orNone(s.confidence); },
+                             "localiser's belief within 2 images of the estimate, 0..1")
       .def_property_readonly("path_length", [](const NavStep& s) { return orNone(s.path_length); })
       .def_property_readonly("goal_distance_m", [](const NavStep& s) { return orNone(s.goal_distance_m); })
       .def_readonly("arrived", &NavStep::arrived)

@@ -249,6 +249,7 @@ void bindTopomap(py::module_& parent) {
   py::class_<LocalizeResult>(m, "LocalizeResult")
       .def_readonly("status", &LocalizeResult::status)
       .def_readonly("image", &LocalizeResult::image)
+      .def_readonly("confidence", &LocalizeResult::confidence, "filter belief within 2 images of image, 0..1")
       .def_readonly("matches", &LocalizeResult::matches)
       .def_property_readonly("window", [](const LocalizeResult& r) { return py::make_tuple(r.window_begin, r.window_end); })
       .def_property_readonly("lost", &LocalizeResult::lost);

@@ -112,8 +112,9 @@ def test_velocity_from_timestamps_and_rep103_signs():
         step(nv, depth, timestamp=100.1)
     d = s.to_dict()
     assert set(d) >= {"v_m", "yaw_rad", "linear_m_s", "angular_rad_s", "dt_s", "acting", "reason", "localization",
-                      "arrived"}
+                      "confidence", "arrived"}
     assert d["acting"] in ("tango", "robohop", "none") and d["localization"] == s.localization
+    assert s.confidence is None and d["confidence"] is None  # gt-metric: no localiser
 
 
 def test_config_modes_are_names_through_one_table():
@@ -170,6 +171,8 @@ def test_navigator_drives_a_simulated_episode(world, world_map):
         steps.append(s)
         agent.apply(s.displacement)
     assert all(s.localization != "lost" for s in steps)
+    assert all(0.5 < s.confidence <= 1.0 for s in steps)  # matched every step: sure of the estimate
+    assert steps[-1].to_dict()["confidence"] == pytest.approx(steps[-1].confidence)
     assert steps[-1].goal.costs.shape == (ep.robot_camera.height, ep.robot_camera.width)
     assert steps[-1].path_length <= steps[0].path_length  # closer to the goal along the graph
     features = world_map.feature_count

@@ -171,10 +171,10 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
     if (tango && s.control.acting == control::ActingController::kRoboHop) ++fallback_steps;
     // The localiser's estimate (topological source only; kept from the last match while lost).
     const std::optional<int> teach_image = no_gt ? s.image : std::nullopt;
-    if (teach_image &&
-        std::abs(*teach_image - nearestTeachPose(episode_.teach_poses, agent.pose(), goal.image)) <=
-            kLocalizationToleranceImages)
-      ++localized_steps;
+    const std::optional<int> nearest_image =
+        teach_image ? std::optional<int>(nearestTeachPose(episode_.teach_poses, agent.pose(), goal.image))
+                    : std::nullopt;
+    if (teach_image && std::abs(*teach_image - *nearest_image) <= kLocalizationToleranceImages) ++localized_steps;
     if (trace) {
       trace->acting.push_back(s.control.acting);
       TrajectoryStep& ts = trace->steps.emplace_back();
@@ -184,6 +184,8 @@ EpisodeResult EpisodeRunner::runOrThrow(const RunKey& key, RunTrace* trace) {
       ts.controller = control::toString(s.control.acting);
       if (no_gt) ts.localization = enumName(s.localization);
       ts.teach_image = teach_image;
+      if (teach_image) ts.confidence = s.confidence;
+      ts.nearest_teach_image = nearest_image;
     }
     if (trace && trace->recorder)
       trace->recorder->add(nav::navStepPanel(

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "topomap/index_filter.hpp"
 
 namespace tango::eval {
 
@@ -25,7 +26,7 @@ double spl(bool success, double shortest_m, double travelled_m);
 
 // Localisation is correct within this many teach images of the true one (no-gt runs and
 // `tango perception check`).
-inline constexpr int kLocalizationToleranceImages = 2;
+inline constexpr int kLocalizationToleranceImages = topomap::kEstimateToleranceImages;
 // In nearestTeachPose, one radian of heading difference weighs as much as this many metres.
 inline constexpr double kTeachPoseYawWeightMPerRad = 0.5;
 

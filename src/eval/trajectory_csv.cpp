@@ -25,6 +25,8 @@ std::string poseCells(const Pose& p) {
   return fmt::format("{:.6f},{:.6f},{:.6f},{:.6f}", p.position.x(), p.position.y(), p.position.z(), p.yaw_rad);
 }
 
+std::string optionalCell(const std::optional<int>& v) { return v ? std::to_string(*v) : ""; }
+
 }  // namespace
 
 std::string trajectoryCsv(const std::vector<TrajectoryStep>& steps, const Pose& final_pose) {
@@ -33,13 +35,15 @@ std::string trajectoryCsv(const std::vector<TrajectoryStep>& steps, const Pose& 
     const TrajectoryStep& s = steps[i];
     requireFinite(s.pose, i);
     require(std::isfinite(s.forward_m) && std::isfinite(s.turn_rad), "trajectory step {}: action is not finite", i);
-    csv += fmt::format("{},{},{:.6f},{:.6f},{},{},{},{}\n", i, poseCells(s.pose), s.forward_m, s.turn_rad,
+    require(!s.confidence || (*s.confidence >= 0.0 && *s.confidence <= 1.0),
+            "trajectory step {}: confidence is not in [0, 1]", i);
+    csv += fmt::format("{},{},{:.6f},{:.6f},{},{},{},{},{},{}\n", i, poseCells(s.pose), s.forward_m, s.turn_rad,
                        s.collided ? 1 : 0, plainName(s.controller, "controller", i),
-                       plainName(s.localization, "localization", i),
-                       s.teach_image ? std::to_string(*s.teach_image) : "");
+                       plainName(s.localization, "localization", i), optionalCell(s.teach_image),
+                       s.confidence ? fmt::format("{:.4f}", *s.confidence) : "", optionalCell(s.nearest_teach_image));
   }
   requireFinite(final_pose, steps.size());
-  csv += fmt::format("{},{},,,,,,\n", steps.size(), poseCells(final_pose));
+  csv += fmt::format("{},{},,,,,,,,\n", steps.size(), poseCells(final_pose));
   return csv;
 }
 

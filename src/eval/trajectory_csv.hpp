@@ -20,10 +20,13 @@ struct TrajectoryStep {
   std::string controller;         // acting controller (tango, robohop, ...)
   std::string localization;       // localiser status (topological goal sources; "" = none)
   std::optional<int> teach_image;  // localised teach image, when the localiser has an estimate
+  std::optional<double> confidence;  // the localiser's confidence in it, [0, 1]
+  std::optional<int> nearest_teach_image;  // the truth it is scored against (nearestTeachPose)
 };
 
 inline constexpr const char* kTrajectoryCsvHeader =
-    "step,x,y,z,yaw_rad,forward_m,turn_rad,collided,controller,localization,teach_image";
+    "step,x,y,z,yaw_rad,forward_m,turn_rad,collided,controller,localization,teach_image,confidence,"
+    "nearest_teach_image";
 
 // The CSV text: header, one row per step, the final pose. tango::Error on non-finite
 // numbers or a controller/status name with a comma, quote or newline.

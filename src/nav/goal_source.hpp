@@ -39,6 +39,7 @@ struct GoalStep {
   topomap::GoalMask mask;  // per-pixel costs, per-segment costs, (segment, node) pairs, lost
   LocalizationStatus status = LocalizationStatus::kLocalized;
   std::optional<int> image;        // teach-image estimate (topological)
+  std::optional<double> confidence;  // how sure the localiser is of it, [0, 1] (topological)
   std::optional<int> path_length;  // graph path length to the goal from the closest associated object
   bool at_goal_image = false;      // localised within loc_radius images of the goal's teach image with the
                                    // goal seen (gt sources: the goal object visible)

@@ -21,6 +21,7 @@ nlohmann::json navStepJson(const NavStep& s) {
           {"reason", control::toString(s.control.reason)},
           {"localization", enumName(s.localization)},
           {"image", orNull(s.image)},
+          {"confidence", orNull(s.confidence)},
           {"path_length", orNull(s.path_length)},
           {"goal_distance_m", orNull(s.goal_distance_m)},
           {"arrived", s.arrived}};

@@ -151,6 +151,7 @@ NavStep Navigator::step(const NavFrame& frame) {
   out.velocity = velocityCommand(out.displacement, dt, config_.velocity);
   out.localization = goal.status;
   out.image = goal.image;
+  out.confidence = goal.confidence;
   out.path_length = goal.path_length;
   out.goal_distance_m = medianDepth(out.depth, goal.goal_pixels);
   out.arrived = goal.at_goal_image && out.goal_distance_m && *out.goal_distance_m <= config_.arrive_distance_m;

@@ -39,6 +39,9 @@ struct NavStep {
   double dt_s = 0.0;         // step time: since the previous frame's timestamp, else tango.time_delta_s
   LocalizationStatus localization = LocalizationStatus::kLocalized;
   std::optional<int> image;            // teach-image estimate (topological source)
+  // How sure the localiser is of it: the filter's belief within ±2 images of the estimate
+  // (topological source; docs/topomap.md). Low after unmatched steps and at an unknown start.
+  std::optional<double> confidence;
   std::optional<int> path_length;      // graph path length to the goal from the nearest seen map object
   std::optional<double> goal_distance_m;  // median depth of the goal when it is seen (GoalStep::goal_pixels)
   bool arrived = false;  // localised at the goal image with the goal within arrive_distance_m

@@ -26,6 +26,7 @@ class TopologicalSource final : public GoalSource {
     out.mask = source_->step(frame.obs, frame.segments);
     const topomap::LocalizeResult& loc = source_->lastLocalization();
     out.image = loc.image;
+    out.confidence = loc.confidence;
     switch (loc.status) {
       case topomap::LocalizeStatus::kLocalized: out.status = LocalizationStatus::kLocalized; break;
       case topomap::LocalizeStatus::kRelocalized: out.status = LocalizationStatus::kRelocalized; break;

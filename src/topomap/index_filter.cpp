@@ -115,6 +115,14 @@ class BayesFilter final : public IndexFilter {
 }  // namespace
 
 
+double estimateConfidence(const IndexFilter& filter, int radius) {
+  const std::vector<double> belief = filter.belief();
+  const int n = static_cast<int>(belief.size()), e = filter.estimate();
+  double mass = 0.0;
+  for (int i = std::max(0, e - radius); i <= std::min(n - 1, e + radius); ++i) mass += belief[static_cast<std::size_t>(i)];
+  return std::clamp(mass, 0.0, 1.0);  // summed probabilities may exceed 1 by rounding
+}
+
 std::vector<double> motionKernel(const LocalizerConfig& c) {
   c.validate();
   const int b = c.motion_backward_images, f = c.motion_forward_images;

@@ -33,6 +33,14 @@ class IndexFilter {
   virtual std::vector<double> belief() const = 0;
 };
 
+// An estimate within this many teach images of the true one counts as correct (the
+// evaluation's localisation share, `tango perception check`, estimateConfidence).
+inline constexpr int kEstimateToleranceImages = 2;
+
+// How sure the filter is of its estimate: the belief within ±radius images of it (bayes:
+// a probability; vote: the share of its history's votes, 0 before the first match).
+double estimateConfidence(const IndexFilter& filter, int radius = kEstimateToleranceImages);
+
 // The filter of config.filter over `images` teach images. tango::Error on a bad config or images < 1.
 std::unique_ptr<IndexFilter> makeIndexFilter(const LocalizerConfig& config, int images);
 

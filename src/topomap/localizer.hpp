@@ -39,6 +39,7 @@ enum class LocalizeStatus {
 struct LocalizeResult {
   LocalizeStatus status = LocalizeStatus::kLost;
   int image = 0;                   // estimated teach image
+  double confidence = 0.0;         // estimateConfidence of the filter after this step, in [0, 1]
   std::vector<NodeMatch> matches;  // this step's associations (empty when lost; inherited when tracked)
   int window_begin = 0, window_end = 0;  // last searched window [begin, end)
   bool place_search = false;       // place recognition ranked the map this step
@@ -82,6 +83,9 @@ class Localizer {
 
  private:
   struct Search;
+  // localize() but its confidence: searches the map and steps the filter.
+  LocalizeResult search(const Observation& obs, std::shared_ptr<const perception::FrameFeatures> features,
+                        const perception::Segments& segments);
   // The last view with map nodes: matched to the map, or tracked from such a view.
   struct Track {
     std::shared_ptr<const perception::FrameFeatures> features;

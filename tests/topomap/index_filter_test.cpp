@@ -80,6 +80,33 @@ TEST(IndexFilter, BayesKeepsTheEstimateWhenLostAndRecoversFromAWrongPeak) {
   EXPECT_EQ(f->estimate(), 9);
 }
 
+TEST(IndexFilter, ConfidenceIsTheBeliefNearTheEstimateAndFallsWhileLost) {
+  const auto f = makeIndexFilter(withFilter("bayes"), 30);
+  f->reset(5);
+  EXPECT_DOUBLE_EQ(estimateConfidence(*f), 1.0);
+  double previous = 1.0;
+  for (int i = 0; i < 10; ++i) {  // lost: the motion prior spreads the belief
+    f->step(matchesAt(30, 0, 0));
+    const double c = estimateConfidence(*f);
+    EXPECT_LT(c, previous) << i;
+    previous = c;
+  }
+  EXPECT_GT(previous, 0.0);
+  for (int i = 0; i < 3; ++i) f->step(matchesAt(30, f->estimate(), f->estimate() + 1, 6));
+  EXPECT_GT(estimateConfidence(*f), 0.99);  // matches again: sure
+  const auto b = f->belief();
+  EXPECT_DOUBLE_EQ(estimateConfidence(*f, 0), b[static_cast<std::size_t>(f->estimate())]);
+  f->clear();  // unknown start: the uniform belief's 5 images of 30
+  EXPECT_NEAR(estimateConfidence(*f), 3.0 / 30.0, 1e-12);  // the estimate is image 0: images 0-2
+  const auto v = makeIndexFilter(withFilter("vote"), 30);
+  v->reset(5);
+  EXPECT_EQ(estimateConfidence(*v), 0.0);  // no votes yet
+  v->step(matchesAt(30, 8, 10));
+  EXPECT_DOUBLE_EQ(estimateConfidence(*v), 1.0);  // all votes within 2 of image 8
+  v->step(matchesAt(30, 20, 22, 1));
+  EXPECT_NEAR(estimateConfidence(*v), 8.0 / 10.0, 1e-12);
+}
+
 TEST(IndexFilter, RejectsBadSettings) {
   EXPECT_THROW(makeIndexFilter(withFilter("kalman"), 10), Error);
   EXPECT_THROW(makeIndexFilter({}, 0), Error);

@@ -210,10 +210,22 @@ TEST_F(PlaceLocalizerTest, RecoversAfterADeliberatelyLostStretch) {
     LocalizerConfig config;
     config.reloc_rad_max = reloc_rad_max;
     Localizer loc = make(0, config);
-    for (int q = 0; q <= 40; ++q) ASSERT_LE(std::abs(step(loc, view(q)).image - q / 4), 1) << q;
+    double on_path = 0;
+    for (int q = 0; q <= 40; ++q) {
+      const auto r = step(loc, view(q));
+      ASSERT_LE(std::abs(r.image - q / 4), 1) << q;
+      on_path = r.confidence;
+    }
     int lost = 0;
-    for (int k = 0; k < 10; ++k) lost += step(loc, elsewhere(k)).lost();
+    double away = 0;
+    for (int k = 0; k < 10; ++k) {
+      const auto r = step(loc, elsewhere(k));
+      lost += r.lost();
+      away = r.confidence;
+    }
     EXPECT_GE(lost, 9) << "frames from elsewhere must not localise";
+    EXPECT_GT(on_path, 0.8);
+    EXPECT_LT(away, 0.75 * on_path) << "ten unmatched steps must lower the confidence";  // 0.56 against 1.0
     // The robot reappears 35 images further on (beyond any widened window).
     int recovered_after = -1;
     for (int q = 4 * 45; q <= 4 * 50; ++q) {
@@ -225,6 +237,7 @@ TEST_F(PlaceLocalizerTest, RecoversAfterADeliberatelyLostStretch) {
       }
       if (recovered_after >= 0) {
         EXPECT_LE(std::abs(r.image - q / 4), 1) << q;
+        EXPECT_GT(r.confidence, away) << q;
       }
     }
     EXPECT_EQ(recovered_after, 0) << "reloc_rad_max " << reloc_rad_max;  // the first view back
