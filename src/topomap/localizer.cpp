@@ -211,13 +211,14 @@ bool Localizer::trackSearch(const Search& s, LocalizeResult& result) {
 
 LocalizeResult Localizer::localize(const Observation& obs, std::shared_ptr<const perception::FrameFeatures> features,
                                    const perception::Segments& segments) {
-  LocalizeResult result = search(obs, std::move(features), segments);
+  LocalizeResult result = matchAndFilter(obs, std::move(features), segments);
   result.confidence = estimateConfidence(*filter_);
   return result;
 }
 
-LocalizeResult Localizer::search(const Observation& obs, std::shared_ptr<const perception::FrameFeatures> features,
-                                 const perception::Segments& segments) {
+LocalizeResult Localizer::matchAndFilter(const Observation& obs,
+                                         std::shared_ptr<const perception::FrameFeatures> features,
+                                         const perception::Segments& segments) {
   require(features != nullptr, "localizer: no query features");
   LocalizeResult result;
   result.image = filter_->estimate();

@@ -83,9 +83,9 @@ class Localizer {
 
  private:
   struct Search;
-  // localize() but its confidence: searches the map and steps the filter.
-  LocalizeResult search(const Observation& obs, std::shared_ptr<const perception::FrameFeatures> features,
-                        const perception::Segments& segments);
+  // localize() but its confidence: matches the view with the map and steps the filter.
+  LocalizeResult matchAndFilter(const Observation& obs, std::shared_ptr<const perception::FrameFeatures> features,
+                                const perception::Segments& segments);
   // The last view with map nodes: matched to the map, or tracked from such a view.
   struct Track {
     std::shared_ptr<const perception::FrameFeatures> features;
