@@ -114,7 +114,6 @@ class BayesFilter final : public IndexFilter {
 
 }  // namespace
 
-
 double estimateConfidence(const IndexFilter& filter, int radius) {
   const std::vector<double> belief = filter.belief();
   const int n = static_cast<int>(belief.size()), e = filter.estimate();

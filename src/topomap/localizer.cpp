@@ -76,7 +76,6 @@ struct Localizer::Search {
   std::shared_ptr<const perception::FrameFeatures> query;  // kept by the track
   const perception::Segments& segments;
   std::vector<NodeMatch> matches;
-  std::vector<int> match_image;  // image of each match
 };
 
 Localizer::Localizer(const TopoMap& map, const perception::SegmentMatcher& matcher,
@@ -120,7 +119,6 @@ void Localizer::matchWindow(Search& s, int begin, int end) {
     for (const auto& m : matcher_->match(*s.query, s.segments, *features_[i], map_->segments[i], false)) {
       if (m.target < 0 || m.target >= map_->graph.nodeCountOf(i)) continue;
       s.matches.push_back({m.source, first + m.target, m.votes});
-      s.match_image.push_back(i);
       ++counts_[i];
     }
   }
@@ -141,16 +139,14 @@ bool Localizer::placeSearch(Search& s, LocalizeResult& result) {
   // Matches far from the best candidate (or of unverified ones) are most likely wrong.
   std::size_t kept = 0;
   for (std::size_t k = 0; k < s.matches.size(); ++k) {
-    const int image = s.match_image[k];
+    const int image = map_->graph.node(s.matches[k].node).image;
     if (best < 0 || std::abs(image - best) > config_.loc_radius) {
       --counts_[image];
       continue;
     }
-    s.matches[kept] = s.matches[k];
-    s.match_image[kept++] = image;
+    s.matches[kept++] = s.matches[k];
   }
   s.matches.resize(kept);
-  s.match_image.resize(kept);
   if (best < 0 || static_cast<int>(kept) <= config_.min_num_matches) return false;
   filter_->reset(best);
   return true;
@@ -229,7 +225,7 @@ LocalizeResult Localizer::matchAndFilter(const Observation& obs,
   }
   std::fill(searched_.begin(), searched_.end(), 0);
   std::fill(counts_.begin(), counts_.end(), 0);
-  Search s{obs, std::move(features), segments, {}, {}};
+  Search s{obs, std::move(features), segments, {}};
   const int ub_cap = goal_image_ + 1;
   if (started_) {
     windowSearch(s, result);
@@ -261,7 +257,7 @@ LocalizeResult Localizer::matchAndFilter(const Observation& obs,
   // The filter's evidence per image: matched segments, or their votes (bayes, evidence = votes).
   const bool votes = config_.filter == IndexFilterKind::kBayes && config_.evidence == FilterEvidence::kVotes;
   std::fill(counts_.begin(), counts_.end(), 0);
-  for (std::size_t k = 0; k < s.matches.size(); ++k) counts_[s.match_image[k]] += votes ? s.matches[k].votes : 1;
+  for (const NodeMatch& m : s.matches) counts_[map_->graph.node(m.node).image] += votes ? m.votes : 1;
   result.image = filter_->step(counts_);
   result.matches = std::move(s.matches);
   if (config_.track_steps > 0) track_ = Track{s.query, s.segments, result.matches, 0};  // off: no per-step copy
